@@ -1,0 +1,44 @@
+cmake_minimum_required(VERSION 3.22)
+project(marionette VERSION 0.1.0 LANGUAGES C CXX)
+
+# Layers (arrows point one way):
+#   marionette_core (kinematics, solvers, files; no GL)  <-  render  <-  app / headless
+# A tool or test that needs only kinematics links marionette_core alone.
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+option(MARIONETTE_WERROR "Treat compiler warnings as errors" OFF)
+option(MARIONETTE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(MARIONETTE_TESTS "Build the tests" ON)
+option(MARIONETTE_BENCH "Build the benchmarks in bench/ (needs Google Benchmark and Orocos KDL)" OFF)
+
+include(cmake/Warnings.cmake)
+include(cmake/Sanitizers.cmake)
+
+find_package(glm QUIET)
+if(NOT glm_FOUND)
+  find_path(GLM_INCLUDE_DIR glm/glm.hpp)
+  if(NOT GLM_INCLUDE_DIR)
+    message(FATAL_ERROR "GLM not found: install the Debian package libglm-dev")
+  endif()
+  add_library(glm::glm INTERFACE IMPORTED)
+  set_target_properties(glm::glm PROPERTIES INTERFACE_INCLUDE_DIRECTORIES "${GLM_INCLUDE_DIR}")
+endif()
+
+add_subdirectory(src/core)
+add_subdirectory(src/cli)
+
+if(MARIONETTE_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+
+if(MARIONETTE_BENCH)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,46 @@
+// IK constraints: position pins on body points, and optionally the centre of mass's xy.
+//
+// Rows, in order: 3 per pin (x, y, z of target - current), then 2 for the COM (x, y) when enabled.
+// The error of a constraint is target minus current; its Jacobian row block is d(current)/dq.
+#pragma once
+
+#include <vector>
+
+#include "marionette/jacobian.hpp"
+
+namespace marionette {
+
+// Holds the world point p_body of `link` at `target`.
+struct Pin {
+  int link = 0;
+  Vec3 p_body{0.0};
+  Vec3 target{0.0};
+};
+
+// Holds the whole-body centre of mass's floor projection (x, y) at (x, y).
+struct ComConstraint {
+  bool enabled = false;
+  double x = 0.0;
+  double y = 0.0;
+};
+
+struct Constraints {
+  std::vector<Pin> pins;
+  ComConstraint com;
+
+  int rows() const { return 3 * static_cast<int>(pins.size()) + (com.enabled ? 2 : 0); }
+  int constraint_count() const { return static_cast<int>(pins.size()) + (com.enabled ? 1 : 0); }
+};
+
+// Writes rows() errors (target - current). Needs forward kinematics done for the pose.
+void constraint_errors(const Skeleton& skeleton, const Pose& pose, const Constraints& c,
+                       double* errors);
+
+// Writes the rows() x N Jacobian (row-major). Needs forward kinematics done for the pose.
+void constraint_jacobian(const Skeleton& skeleton, const Pose& pose, const Constraints& c,
+                         ComScratch& scratch, double* jacobian);
+
+// The largest Euclidean error of a single constraint (a pin's 3 rows, the COM's 2 rows), metres.
+double max_constraint_error(const Constraints& c, const double* errors);
+
+}  // namespace marionette

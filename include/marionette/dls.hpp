@@ -1,0 +1,102 @@
+// Damped least-squares inverse kinematics [Wam86, Bus04], with joint weights and joint limits.
+//
+// Each step solves, for the M constraint rows and the N free DOF, the smaller of two equivalent
+// systems (they are equal by the push-through identity (J^T J + d W) W^-1 J^T = J^T (J W^-1 J^T + d
+// I)):
+//   M <= N (under-determined):  dtheta = W^-1 J^T (J W^-1 J^T + d I)^-1 dp      (M x M system)
+//   M >  N (over-determined):   dtheta = (J^T J + d W)^-1 J^T dp                (N x N system)
+// Both minimise |J dtheta - dp|^2 + d * sum_k w_k dtheta_k^2, so a heavy joint (large w_k) moves
+// less. d is the user's damping delta (units of length^2 when the rows are positions).
+//
+// Safeguards: dp is scaled down uniformly so no constraint asks for more than max_target_step per
+// step; dtheta is scaled so no DOF moves more than max_joint_step; DOFs that would cross a limit
+// are clamped to it and locked, and the rest re-solved for what remains of dp. A step that does not
+// reduce the squared error is undone and the damping raised (Levenberg-Marquardt, with Nielsen's
+// gain-ratio update); accepted steps bring it back toward d. So the error never grows, an
+// unreachable target settles at the closest reachable pose, and q never becomes NaN.
+#pragma once
+
+#include <vector>
+
+#include "marionette/constraints.hpp"
+
+namespace marionette {
+
+struct DlsSettings {
+  double damping = 1e-3;         // delta, length^2
+  double max_target_step = 0.0;  // metres per step; 0 = 0.1 * skeleton.characteristic_length()
+  double max_joint_step = 0.25;  // radians (or metres for prismatic DOF) per step, per DOF
+  int max_iterations = 1000;     // solve() only
+  double tolerance = 1e-9;       // metres: solve() stops when every constraint is this close
+  bool respect_limits = true;
+  bool adaptive_damping = true;  // the error-never-grows guard described above
+};
+
+// What the last step() did, for tests and the window's panel.
+struct StepInfo {
+  int rows = 0;                   // M, constraint rows
+  int free_dof = 0;               // N, DOF not locked at a limit
+  bool under_determined = false;  // true: the M x M system was solved, false: the N x N one
+  int locked = 0;                 // DOF clamped at a limit this step
+  bool accepted = false;          // false if the step was undone (or nothing was solved)
+  double max_joint_step = 0.0;    // largest |change| of a DOF (0 if not accepted)
+};
+
+struct SolveResult {
+  bool converged = false;
+  int iterations = 0;
+  double residual = 0.0;  // largest constraint error, metres
+};
+
+class DlsSolver {
+ public:
+  // The solver keeps a reference to the skeleton, which must outlive it.
+  explicit DlsSolver(const Skeleton& skeleton);
+
+  DlsSettings& settings() { return settings_; }
+  const DlsSettings& settings() const { return settings_; }
+  Constraints& constraints() { return constraints_; }
+  const Constraints& constraints() const { return constraints_; }
+  // Per-DOF weights w_k (> 0), initially the skeleton's.
+  std::vector<double>& weights() { return weights_; }
+
+  // One incremental update toward the targets. Expects forward kinematics current for pose.q (as
+  // after Pose's constructor, forward_kinematics or a previous step) and leaves it current.
+  // Returns the largest constraint error after the step. Allocates nothing once warmed up for a
+  // given number of constraints.
+  double step(Pose& pose);
+
+  // Steps until the residual is within tolerance (converged), the iteration cap is reached, or
+  // the joints stop moving (settled: converged = false). Same expectations as step().
+  SolveResult solve(Pose& pose);
+
+  // The largest constraint error for the pose as it is (forward kinematics current).
+  double residual(const Pose& pose);
+
+  // Extra damping factor of the guard (1 = the user's delta), for display.
+  double damping_scale() const { return damping_scale_; }
+  const StepInfo& last_step() const { return last_step_; }
+
+ private:
+  // Solves for dtheta over the free DOF; false if the system is singular or not finite.
+  bool solve_free(int rows, double damping);
+  double squared_error(int rows) const;
+  // the guard's answer to an undone step: damp harder next time
+  void reject_step();
+
+  const Skeleton& skeleton_;
+  DlsSettings settings_;
+  Constraints constraints_;
+  std::vector<double> weights_;
+  double damping_scale_ = 1.0;
+  double damping_growth_ = 2.0;
+  StepInfo last_step_;
+
+  // workspace, sized on first use for (rows, dof)
+  std::vector<double> error_, dp_, jacobian_, system_, rhs_, dtheta_, q_before_;
+  std::vector<int> pivots_, free_;
+  std::vector<char> locked_;
+  ComScratch com_scratch_;
+};
+
+}  // namespace marionette

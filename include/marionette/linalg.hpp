@@ -1,0 +1,67 @@
+// Dense linear algebra, our own: a small row-major matrix and LU factorisation with partial
+// pivoting (Doolittle, P A = L U, unit lower L stored below the diagonal of the factor).
+//
+// Contract: lu_factor returns false when a pivot is at or below kSingularPivotRelative times the
+// largest absolute entry of the input (the matrix is numerically singular); the factor is then not
+// to be used. Solves never divide by a pivot that failed this test.
+#pragma once
+
+#include <cstddef>
+#include <vector>
+
+namespace marionette {
+
+// A pivot this small relative to the matrix's largest entry means "singular". 1e-14 sits two orders
+// above double rounding (2.2e-16) so that exactly singular matrices, which factor to pivots of a
+// few ulps, are caught, while an 8x8 Hilbert matrix (condition 1.5e10, smallest pivot ~1e-10) is
+// not.
+constexpr double kSingularPivotRelative = 1e-14;
+
+class Matrix {
+ public:
+  Matrix() = default;
+  Matrix(int rows, int cols, double fill = 0.0)
+      : rows_(rows), cols_(cols), data_(static_cast<std::size_t>(rows) * cols, fill) {}
+  static Matrix identity(int n);
+
+  int rows() const { return rows_; }
+  int cols() const { return cols_; }
+  double& operator()(int r, int c) { return data_[static_cast<std::size_t>(r) * cols_ + c]; }
+  double operator()(int r, int c) const { return data_[static_cast<std::size_t>(r) * cols_ + c]; }
+  double* data() { return data_.data(); }
+  const double* data() const { return data_.data(); }
+  double* row(int r) { return data_.data() + static_cast<std::size_t>(r) * cols_; }
+  const double* row(int r) const { return data_.data() + static_cast<std::size_t>(r) * cols_; }
+
+  // Reshape without shrinking capacity; contents are unspecified afterwards unless filled.
+  void resize(int rows, int cols);
+  void fill(double value);
+
+  Matrix operator*(const Matrix& b) const;
+  Matrix transposed() const;
+  double max_abs() const;
+
+ private:
+  int rows_ = 0;
+  int cols_ = 0;
+  std::vector<double> data_;
+};
+
+// In-place LU with partial pivoting of the n x n row-major matrix `a`; pivots[k] is the row swapped
+// with row k at step k. Returns false if the matrix is singular (see kSingularPivotRelative).
+bool lu_factor(double* a, int n, int* pivots);
+
+// Solves A x = b in place (b becomes x) using a factor from lu_factor that returned true.
+void lu_solve(const double* lu, int n, const int* pivots, double* b);
+
+// Convenience wrappers on Matrix; `x` is resized. Returns false if `a` is singular.
+struct LuFactor {
+  Matrix lu;
+  std::vector<int> pivots;
+  bool ok = false;
+};
+LuFactor lu_factor(const Matrix& a);
+bool lu_solve(const LuFactor& f, const std::vector<double>& b, std::vector<double>& x);
+bool solve_linear(const Matrix& a, const std::vector<double>& b, std::vector<double>& x);
+
+}  // namespace marionette

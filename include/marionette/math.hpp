@@ -1,0 +1,82 @@
+// Small 3D math for kinematics, in double precision.
+//
+// CONVENTIONS (used everywhere in Marionette)
+//   - Units: metres, kilograms, seconds, radians (model files may write angles as "90deg").
+//   - Right-handed world frame, z up; the floor is the plane z = 0.
+//   - Matrices are column-major (GLM): m[c][r] is column c, row r. A Rigid maps body -> world, so
+//     p_world = world_from_body.apply(p_body). Names carry their frames: world_from_body, p_body.
+//   - Rotation vectors (exponential map): r = angle * unit_axis, |r| in [0, pi] after re-centring.
+//   - Quaternions (glm::dquat) are stored (w, x, y, z) as GLM does; they only appear at file
+//   boundaries.
+#pragma once
+
+#include <array>
+#include <cmath>
+#include <glm/mat3x3.hpp>
+#include <glm/mat4x4.hpp>
+#include <glm/matrix.hpp>
+#include <glm/vec3.hpp>
+
+namespace marionette {
+
+using Vec3 = glm::dvec3;
+using Mat3 = glm::dmat3;
+using Mat4 = glm::dmat4;
+
+constexpr double kPi = 3.14159265358979323846;
+
+inline double dot(const Vec3& a, const Vec3& b) {
+  return a.x * b.x + a.y * b.y + a.z * b.z;
+}
+inline Vec3 cross(const Vec3& a, const Vec3& b) {
+  return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
+}
+inline double norm(const Vec3& a) {
+  return std::sqrt(dot(a, a));
+}
+inline bool is_finite(const Vec3& a) {
+  return std::isfinite(a.x) && std::isfinite(a.y) && std::isfinite(a.z);
+}
+
+// [v]x, the matrix with skew(v) * p == cross(v, p).
+Mat3 skew(const Vec3& v);
+
+// Rotation by `angle` about the unit vector `axis` (Rodrigues' formula).
+Mat3 rotation_about_axis(const Vec3& axis, double angle);
+
+// exp([r]x): the rotation for rotation vector r.
+Mat3 exp_so3(const Vec3& r);
+
+// The rotation vector of R, with |r| in [0, pi]; inverse of exp_so3 (robust near pi).
+Vec3 log_so3(const Mat3& rotation);
+
+// Left Jacobian of SO(3): if R(t) = exp([r(t)]x) then dR/dt R^T = [J_l(r) dr/dt]x, i.e. it maps
+// rotation-vector rates to angular velocity in the frame R maps into.
+Mat3 so3_left_jacobian(const Vec3& r);
+
+// The equivalent rotation vector with |r| <= pi (re-centring of the exponential map).
+Vec3 recentre_rotation_vector(const Vec3& r);
+
+// Rotation from XYZ roll-pitch-yaw as URDF defines it: R = Rz(yaw) * Ry(pitch) * Rx(roll).
+Mat3 rotation_from_rpy(const Vec3& rpy);
+
+// A rigid transform p -> rotation * p + translation (rotation orthonormal).
+struct Rigid {
+  Mat3 rotation{1.0};
+  Vec3 translation{0.0};
+
+  Vec3 apply(const Vec3& p) const { return rotation * p + translation; }
+  Vec3 apply_vector(const Vec3& v) const { return rotation * v; }
+  Rigid operator*(const Rigid& b) const {
+    return {rotation * b.rotation, rotation * b.translation + translation};
+  }
+  Rigid inverse() const {
+    const Mat3 rt = glm::transpose(rotation);
+    return {rt, -(rt * translation)};
+  }
+  Mat4 to_mat4() const;
+  // The 4x4 homogeneous matrix, column-major, 16 numbers.
+  std::array<double, 16> column_major() const;
+};
+
+}  // namespace marionette

@@ -1,0 +1,37 @@
+// Model: a skeleton plus what a character file says about using it (its FK animation, the
+// recommended damping), and where it came from.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "marionette/skeleton.hpp"
+
+namespace marionette {
+
+// One term of a joint-angle animation: q[dof] += offset + amplitude * sin(2 pi t / period + phase).
+struct SineTerm {
+  int dof = 0;
+  double offset = 0.0;
+  double amplitude = 0.0;  // radians, or metres for a translational DOF
+  double period = 1.0;     // seconds, > 0
+  double phase = 0.0;      // radians
+};
+
+struct Model {
+  explicit Model(Skeleton s) : skeleton(std::move(s)) {}
+
+  Skeleton skeleton;
+  std::vector<SineTerm> animation;   // the forward-kinematics demo; empty = stands still
+  double damping = kDefaultDamping;  // recommended delta for this character, length^2
+  std::string source;                // the file it was loaded from ("" if built in code)
+  std::vector<std::string> notes;    // one-line remarks from the loader (e.g. meshes replaced)
+
+  static constexpr double kDefaultDamping = 1e-3;
+};
+
+// q at time t (seconds) of the model's animation: the sum of its sine terms (0 where none),
+// clamped into the joint limits. q is resized to the DOF count.
+void sample_animation(const Model& model, double seconds, std::vector<double>& q);
+
+}  // namespace marionette

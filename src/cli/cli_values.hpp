@@ -1,0 +1,29 @@
+// Parsing of the values the subcommands take (--q, --pin, --com-xy, ...) and model lookup.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "marionette/constraints.hpp"
+#include "marionette/model.hpp"
+#include "marionette/result.hpp"
+
+namespace marionette::cli {
+
+// Loads --model FILE. A bare name without a directory or extension ("arm2") that is not a file is
+// looked up as a bundled model, models/NAME.model.
+Result<Model> load_model_arg(const std::string& value);
+
+// The directory of the bundled models.
+std::filesystem::path bundled_models_dir();
+
+// "a,b,c" with exactly `count` numbers; `option` names the option in errors ("--q").
+Result<std::vector<double>> parse_exact_list(std::string_view text, std::size_t count,
+                                             std::string_view option, std::string_view what);
+
+// LINK:lx,ly,lz=wx,wy,wz (body-local point on LINK, world target).
+Result<Pin> parse_pin(std::string_view text, const Skeleton& skeleton);
+
+}  // namespace marionette::cli

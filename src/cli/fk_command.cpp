@@ -1,0 +1,109 @@
+// marionette fk: forward kinematics of a model at a given q, as JSON or a table.
+#include <cstdio>
+#include <ostream>
+
+#include "cli_values.hpp"
+#include "command.hpp"
+#include "marionette/json_writer.hpp"
+#include "marionette/pose.hpp"
+#include "marionette/text.hpp"
+
+namespace marionette::cli {
+namespace {
+
+void write_json(const Skeleton& s, const Pose& pose, std::ostream& out) {
+  JsonWriter j;
+  j.begin_object().key("dof").value(s.dof_count()).key("joints").begin_array();
+  for (int i = 0; i < s.joint_count(); ++i) {
+    j.begin_object().key("name").value(s.joint_name(i)).key("parent");
+    if (s.parent(i) < 0)
+      j.null();
+    else
+      j.value(s.joint_name(s.parent(i)));
+    j.key("type").value(joint_type_name(s.joint_type(i)));
+    j.key("link").value(s.link(i).name).key("dof").value(s.dof_offset(i));
+    // one world axis for 1-DOF joints; multi-DOF and fixed joints have none
+    j.key("axis");
+    if (s.dof_count(i) == 1) {
+      const Vec3& a = pose.dof_axis_world[s.dof_offset(i)];
+      const double axis[3] = {a.x, a.y, a.z};
+      j.numbers(axis);
+    } else {
+      j.null();
+    }
+    const auto world = pose.world_from_body[i].column_major();
+    j.key("world").numbers(world).end_object();
+  }
+  j.end_array().key("links").begin_array();
+  for (int i = 0; i < s.link_count(); ++i) {
+    const Vec3 c = link_com_world(s, pose, i);
+    const double com[3] = {c.x, c.y, c.z};
+    j.begin_object().key("name").value(s.link(i).name).key("com").numbers(com).end_object();
+  }
+  const Vec3 c = center_of_mass(s, pose);
+  const double com[3] = {c.x, c.y, c.z};
+  j.end_array().key("com").numbers(com).end_object();
+  out << j.str() << '\n';
+}
+
+void write_table(const Skeleton& s, const Pose& pose, std::ostream& out) {
+  char line[256];
+  out << s.name() << ": " << s.joint_count() << " joints, " << s.dof_count() << " DOF\n";
+  std::snprintf(line, sizeof line, "%-16s %-10s %-16s %10s %10s %10s\n", "joint", "type", "parent",
+                "x", "y", "z");
+  out << line;
+  for (int i = 0; i < s.joint_count(); ++i) {
+    const Vec3& p = pose.world_from_body[i].translation;
+    std::snprintf(line, sizeof line, "%-16s %-10s %-16s %10.4f %10.4f %10.4f\n",
+                  s.joint_name(i).c_str(), joint_type_name(s.joint_type(i)),
+                  s.parent(i) < 0 ? "-" : s.joint_name(s.parent(i)).c_str(), p.x, p.y, p.z);
+    out << line;
+  }
+  const Vec3 c = center_of_mass(s, pose);
+  std::snprintf(line, sizeof line, "centre of mass %.4f %.4f %.4f (total %.3f kg)\n", c.x, c.y, c.z,
+                s.total_mass());
+  out << line;
+}
+
+int run(const ParsedArgs& args, std::ostream& out, std::ostream& err) {
+  Result<Model> model = load_model_arg(*args.get("model"));
+  if (!model) {
+    err << "marionette fk: " << model.error() << '\n';
+    return kExitBadInput;
+  }
+  const Skeleton& s = model->skeleton;
+  Pose pose(s);
+  if (const auto q = args.get("q")) {
+    auto values = parse_exact_list(*q, static_cast<std::size_t>(s.dof_count()), "--q",
+                                   "the model's DOF count");
+    if (!values) {
+      err << "marionette fk: " << values.error() << '\n';
+      return kExitBadInput;
+    }
+    pose.q = std::move(values).value();
+    forward_kinematics(s, pose);
+  }
+  if (args.has("json"))
+    write_json(s, pose, out);
+  else
+    write_table(s, pose, out);
+  return kExitOk;
+}
+
+}  // namespace
+
+Command fk_command() {
+  return {
+      "fk",
+      "forward kinematics: world transforms, axes and centres of mass at a pose",
+      "marionette fk --model FILE [--q a,b,...] [--json]",
+      "Evaluates forward kinematics at q (radians for angles, metres for slides; default: the\n"
+      "rest pose) and prints each joint's world-from-body transform and world axis, each\n"
+      "link's centre of mass and the whole body's. Joints are listed parents first.",
+      {{"model", "FILE", "model file (.model), or the name of a bundled model (arm2)", false, true},
+       {"q", "a,b,...", "joint values in DOF order, one per DOF"},
+       {"json", "", "print JSON instead of a table"}},
+      run};
+}
+
+}  // namespace marionette::cli

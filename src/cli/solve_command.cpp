@@ -1,0 +1,142 @@
+// marionette solve: damped least-squares IK for pins (and optionally the COM's xy) on a model.
+#include <chrono>
+#include <cstdio>
+#include <ostream>
+
+#include "cli_values.hpp"
+#include "command.hpp"
+#include "marionette/dls.hpp"
+#include "marionette/json_writer.hpp"
+#include "marionette/text.hpp"
+
+namespace marionette::cli {
+namespace {
+
+int bad(std::ostream& err, const std::string& message) {
+  err << "marionette solve: " << message << '\n';
+  return kExitBadInput;
+}
+
+// A positive number option, or an error naming it.
+Result<double> positive_option(const ParsedArgs& args, const char* name, double fallback) {
+  const auto text = args.get(name);
+  if (!text) return fallback;
+  const auto v = parse_number(*text);
+  if (!v || !(*v > 0.0))
+    return make_error(std::string("--") + name + ": expected a positive number, got '" + *text +
+                      "'");
+  return *v;
+}
+
+int run(const ParsedArgs& args, std::ostream& out, std::ostream& err) {
+  Result<Model> model = load_model_arg(*args.get("model"));
+  if (!model) return bad(err, model.error());
+  const Skeleton& s = model->skeleton;
+  const std::size_t n = static_cast<std::size_t>(s.dof_count());
+
+  DlsSolver solver(s);
+  DlsSettings& settings = solver.settings();
+  settings.damping = model->damping;
+  for (const std::string& text : args.all("pin")) {
+    Result<Pin> pin = parse_pin(text, s);
+    if (!pin) return bad(err, pin.error());
+    solver.constraints().pins.push_back(*pin);
+  }
+  if (const auto com = args.get("com-xy")) {
+    auto xy = parse_exact_list(*com, 2, "--com-xy", "x,y");
+    if (!xy) return bad(err, xy.error());
+    solver.constraints().com = {true, (*xy)[0], (*xy)[1]};
+  }
+  if (solver.constraints().rows() == 0) return bad(err, "nothing to solve: give --pin or --com-xy");
+
+  Result<double> damping = positive_option(args, "damping", settings.damping);
+  if (!damping) return bad(err, damping.error());
+  settings.damping = *damping;
+  Result<double> tol = positive_option(args, "tol", settings.tolerance);
+  if (!tol) return bad(err, tol.error());
+  settings.tolerance = *tol;
+  if (const auto it = args.get("iterations")) {
+    const auto v = parse_count(*it);
+    if (!v || *v == 0)
+      return bad(err, "--iterations: expected a positive whole number, got '" + *it + "'");
+    settings.max_iterations = *v;
+  }
+  if (const auto w = args.get("weights")) {
+    auto values = parse_exact_list(*w, n, "--weights", "one per DOF");
+    if (!values) return bad(err, values.error());
+    for (double v : *values)
+      if (!(v > 0.0)) return bad(err, "--weights: every weight must be positive");
+    solver.weights() = std::move(values).value();
+  }
+  Pose pose(s);
+  if (const auto q0 = args.get("q0")) {
+    auto values = parse_exact_list(*q0, n, "--q0", "one per DOF");
+    if (!values) return bad(err, values.error());
+    pose.q = std::move(values).value();
+    clamp_to_limits(s, pose.q);
+    forward_kinematics(s, pose);
+  }
+
+  // the solve itself, timed without loading
+  const auto start = std::chrono::steady_clock::now();
+  const SolveResult result = solver.solve(pose);
+  const auto stop = std::chrono::steady_clock::now();
+  const double time_us = std::chrono::duration<double, std::micro>(stop - start).count();
+
+  if (args.has("json")) {
+    JsonWriter j;
+    j.begin_object().key("q").numbers(pose.q);
+    j.key("converged").value(result.converged).key("iterations").value(result.iterations);
+    j.key("residual").value(result.residual).key("time_us").value(time_us);
+    j.key("pins").begin_array();
+    for (const Pin& pin : solver.constraints().pins) {
+      const Vec3 reached = point_world(pose, pin.link, pin.p_body);
+      const double t[3] = {pin.target.x, pin.target.y, pin.target.z};
+      const double r[3] = {reached.x, reached.y, reached.z};
+      j.begin_object().key("link").value(s.link(pin.link).name);
+      j.key("target").numbers(t).key("reached").numbers(r).end_object();
+    }
+    j.end_array();
+    if (solver.constraints().com.enabled) {
+      const Vec3 c = center_of_mass(s, pose);
+      const double com[3] = {c.x, c.y, c.z};
+      j.key("com").numbers(com);
+    }
+    j.end_object();
+    out << j.str() << '\n';
+  } else {
+    char line[160];
+    std::snprintf(line, sizeof line, "%s after %d iterations, residual %.3g m, %.1f us\n",
+                  result.converged ? "converged" : "did not converge", result.iterations,
+                  result.residual, time_us);
+    out << line << "q:";
+    for (std::size_t k = 0; k < n; ++k) out << (k ? "," : " ") << format_number(pose.q[k]);
+    out << '\n';
+  }
+  return kExitOk;
+}
+
+}  // namespace
+
+Command solve_command() {
+  return {
+      "solve",
+      "inverse kinematics: solve pins (and the COM's xy) with damped least squares",
+      "marionette solve --model FILE --pin LINK:lx,ly,lz=wx,wy,wz [--pin ...] [options] [--json]",
+      "Moves the body points lx,ly,lz (in LINK's body frame) to the world targets wx,wy,wz\n"
+      "with damped least squares, from --q0 (default: the rest pose), until every constraint\n"
+      "is within --tol metres or --iterations steps have run. Exit status 0 whether or not it\n"
+      "converged (the output says which); 2 for bad input.",
+      {{"model", "FILE", "model file (.model), or the name of a bundled model (arm2)", false, true},
+       {"pin", "LINK:lx,ly,lz=wx,wy,wz", "pin a body point to a world target", true},
+       {"com-xy", "x,y", "also hold the centre of mass's floor projection at x,y"},
+       {"damping", "D", "damping delta (default: the model's recommendation)"},
+       {"weights", "w1,w2,...", "joint weights, one per DOF (heavier moves less; default 1)"},
+       {"q0", "a,b,...", "starting joint values, one per DOF (default: rest pose)"},
+       {"iterations", "N", "iteration cap (default 1000)"},
+       {"tol", "T", "convergence tolerance in metres (default 1e-9)"},
+       {"json", "", "print JSON"}},
+      run};
+}
+
+}  // namespace marionette::cli

@@ -1,0 +1,47 @@
+#include "marionette/constraints.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace marionette {
+
+void constraint_errors(const Skeleton& skeleton, const Pose& pose, const Constraints& c,
+                       double* errors) {
+  for (const Pin& pin : c.pins) {
+    const Vec3 e = pin.target - point_world(pose, pin.link, pin.p_body);
+    *errors++ = e.x;
+    *errors++ = e.y;
+    *errors++ = e.z;
+  }
+  if (c.com.enabled) {
+    const Vec3 com = center_of_mass(skeleton, pose);
+    *errors++ = c.com.x - com.x;
+    *errors++ = c.com.y - com.y;
+  }
+}
+
+void constraint_jacobian(const Skeleton& skeleton, const Pose& pose, const Constraints& c,
+                         ComScratch& scratch, double* jacobian) {
+  const int n = skeleton.dof_count();
+  for (const Pin& pin : c.pins) {
+    point_jacobian(skeleton, pose, pin.link, pin.p_body, jacobian);
+    jacobian += 3 * n;
+  }
+  if (c.com.enabled) {
+    // the COM Jacobian's x and y rows; its z row goes to scratch space past them
+    scratch.rows_z.resize(static_cast<std::size_t>(3 * n));
+    com_jacobian(skeleton, pose, scratch, scratch.rows_z.data());
+    std::copy_n(scratch.rows_z.data(), 2 * n, jacobian);
+  }
+}
+
+double max_constraint_error(const Constraints& c, const double* errors) {
+  double worst = 0.0;
+  for (std::size_t i = 0; i < c.pins.size(); ++i, errors += 3)
+    worst = std::max(
+        worst, std::sqrt(errors[0] * errors[0] + errors[1] * errors[1] + errors[2] * errors[2]));
+  if (c.com.enabled) worst = std::max(worst, std::hypot(errors[0], errors[1]));
+  return worst;
+}
+
+}  // namespace marionette

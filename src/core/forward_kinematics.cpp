@@ -1,0 +1,108 @@
+// Forward kinematics: world_from_body[i] = world_from_body[parent(i)] * parent_from_body_i(q), root
+// to tip in one loop over the topologically ordered joints.
+//
+// parent_from_body_i(q) = translate(offset_i) * motion_i(q), where offset_i = c_i - c_parent and
+//   revolute   motion = rotate(u_i, q)              axis_world = R_parent u_i
+//   prismatic  motion = translate(q u_i)            axis_world = R_parent u_i
+//   spherical  motion = rotate(exp(r))              axes_world = R_parent J_l(r) e_k, k = x, y, z
+//   free       motion = translate(t) rotate(exp(r)) axes_world = R_parent e_k, then as spherical
+// The DOF axes are what the Jacobians need (jacobian.cpp).
+#include <algorithm>
+#include <cassert>
+
+#include "marionette/pose.hpp"
+
+namespace marionette {
+
+Pose::Pose(const Skeleton& skeleton)
+    : q(static_cast<std::size_t>(skeleton.dof_count()), 0.0),
+      world_from_body(static_cast<std::size_t>(skeleton.link_count())),
+      dof_axis_world(static_cast<std::size_t>(skeleton.dof_count())) {
+  clamp_to_limits(skeleton, q);
+  forward_kinematics(skeleton, *this);
+}
+
+void forward_kinematics(const Skeleton& skeleton, Pose& pose) {
+  const int n = skeleton.joint_count();
+  assert(static_cast<int>(pose.q.size()) == skeleton.dof_count());
+  pose.world_from_body.resize(static_cast<std::size_t>(n));
+  pose.dof_axis_world.resize(static_cast<std::size_t>(skeleton.dof_count()));
+  const double* q = pose.q.data();
+  const Rigid identity;
+
+  for (int i = 0; i < n; ++i) {
+    const int p = skeleton.parent(i);
+    const Rigid& parent = p < 0 ? identity : pose.world_from_body[p];
+    const int k = skeleton.dof_offset(i);
+    Rigid& world = pose.world_from_body[i];
+    // joint origin in the world, and its rotation before the joint's own motion
+    world.translation = parent.apply(skeleton.offset_in_parent(i));
+    switch (skeleton.joint_type(i)) {
+      case JointType::kRevolute: {
+        const Vec3 axis = parent.rotation * skeleton.axis(i);
+        pose.dof_axis_world[k] = axis;
+        world.rotation = rotation_about_axis(axis, q[k]) * parent.rotation;
+        break;
+      }
+      case JointType::kPrismatic: {
+        const Vec3 axis = parent.rotation * skeleton.axis(i);
+        pose.dof_axis_world[k] = axis;
+        world.translation += q[k] * axis;
+        world.rotation = parent.rotation;
+        break;
+      }
+      case JointType::kFree:
+        for (int a = 0; a < 3; ++a) {
+          const Vec3 axis = parent.rotation[a];  // column a: parent's e_a in world
+          pose.dof_axis_world[k + a] = axis;
+          world.translation += q[k + a] * axis;
+        }
+        [[fallthrough]];
+      case JointType::kSpherical: {
+        const int kr = skeleton.joint_type(i) == JointType::kFree ? k + 3 : k;
+        const Vec3 r(q[kr], q[kr + 1], q[kr + 2]);
+        const Mat3 axes = parent.rotation * so3_left_jacobian(r);
+        for (int a = 0; a < 3; ++a) pose.dof_axis_world[kr + a] = axes[a];
+        world.rotation = parent.rotation * exp_so3(r);
+        break;
+      }
+      case JointType::kFixed:
+        world.rotation = parent.rotation;
+        break;
+    }
+  }
+}
+
+bool clamp_to_limits(const Skeleton& skeleton, std::vector<double>& q) {
+  bool changed = false;
+  for (int k = 0; k < skeleton.dof_count(); ++k) {
+    const double c = std::clamp(q[k], skeleton.lower(k), skeleton.upper(k));
+    if (c != q[k]) q[k] = c, changed = true;
+  }
+  return changed;
+}
+
+void recentre_rotations(const Skeleton& skeleton, std::vector<double>& q) {
+  for (int i = 0; i < skeleton.joint_count(); ++i) {
+    const JointType t = skeleton.joint_type(i);
+    if (t != JointType::kSpherical && t != JointType::kFree) continue;
+    const int k = skeleton.dof_offset(i) + (t == JointType::kFree ? 3 : 0);
+    const Vec3 r = recentre_rotation_vector(Vec3(q[k], q[k + 1], q[k + 2]));
+    q[k] = r.x, q[k + 1] = r.y, q[k + 2] = r.z;
+  }
+}
+
+Vec3 link_com_world(const Skeleton& skeleton, const Pose& pose, int link) {
+  return pose.world_from_body[link].apply(skeleton.link(link).com_body);
+}
+
+Vec3 center_of_mass(const Skeleton& skeleton, const Pose& pose) {
+  const double total = skeleton.total_mass();
+  if (!(total > 0.0)) return pose.world_from_body[0].translation;
+  Vec3 sum(0.0);
+  for (int i = 0; i < skeleton.link_count(); ++i)
+    sum += skeleton.link(i).mass * link_com_world(skeleton, pose, i);
+  return sum / total;
+}
+
+}  // namespace marionette

@@ -1,0 +1,76 @@
+// Analytic point and centre-of-mass Jacobians; the formulas are in jacobian.hpp.
+#include "marionette/jacobian.hpp"
+
+#include <algorithm>
+
+namespace marionette {
+
+void point_jacobian(const Skeleton& skeleton, const Pose& pose, int link, const Vec3& p_body,
+                    double* out) {
+  const int n = skeleton.dof_count();
+  std::fill(out, out + 3 * n, 0.0);
+  const Vec3 p = pose.world_from_body[link].apply(p_body);
+  // walk the ancestors of the link, tip to root
+  for (int j = link; j >= 0; j = skeleton.parent(j)) {
+    const Vec3& origin = pose.world_from_body[j].translation;
+    const int end = skeleton.dof_offset(j) + skeleton.dof_count(j);
+    for (int k = skeleton.dof_offset(j); k < end; ++k) {
+      const Vec3& a = pose.dof_axis_world[k];
+      const Vec3 col = skeleton.dof_is_rotation(k) ? cross(a, p - origin) : a;
+      out[k] = col.x;
+      out[n + k] = col.y;
+      out[2 * n + k] = col.z;
+    }
+  }
+}
+
+Matrix point_jacobian(const Skeleton& skeleton, const Pose& pose, int link, const Vec3& p_body) {
+  Matrix j(3, skeleton.dof_count());
+  point_jacobian(skeleton, pose, link, p_body, j.data());
+  return j;
+}
+
+Vec3 com_jacobian(const Skeleton& skeleton, const Pose& pose, ComScratch& scratch, double* out) {
+  const int n = skeleton.dof_count();
+  const int links = skeleton.link_count();
+  std::fill(out, out + 3 * n, 0.0);
+  scratch.moment.resize(static_cast<std::size_t>(links));
+  scratch.mass.resize(static_cast<std::size_t>(links));
+
+  // subtree mass and first moment, tip to root
+  for (int i = 0; i < links; ++i) {
+    scratch.mass[i] = skeleton.link(i).mass;
+    scratch.moment[i] = scratch.mass[i] * link_com_world(skeleton, pose, i);
+  }
+  for (int i = links - 1; i > 0; --i) {
+    const int p = skeleton.parent(i);
+    scratch.mass[p] += scratch.mass[i];
+    scratch.moment[p] += scratch.moment[i];
+  }
+  const double total = scratch.mass[0];
+  if (!(total > 0.0)) return pose.world_from_body[0].translation;
+
+  // one column per DOF from its joint's subtree
+  const double inv_total = 1.0 / total;
+  for (int k = 0; k < n; ++k) {
+    const int j = skeleton.dof_joint(k);
+    const Vec3& a = pose.dof_axis_world[k];
+    const Vec3 col =
+        skeleton.dof_is_rotation(k)
+            ? cross(a, scratch.moment[j] - scratch.mass[j] * pose.world_from_body[j].translation)
+            : scratch.mass[j] * a;
+    out[k] = col.x * inv_total;
+    out[n + k] = col.y * inv_total;
+    out[2 * n + k] = col.z * inv_total;
+  }
+  return scratch.moment[0] * inv_total;
+}
+
+Matrix com_jacobian(const Skeleton& skeleton, const Pose& pose) {
+  Matrix j(3, skeleton.dof_count());
+  ComScratch scratch;
+  com_jacobian(skeleton, pose, scratch, j.data());
+  return j;
+}
+
+}  // namespace marionette

@@ -1,0 +1,120 @@
+#include "marionette/linalg.hpp"
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+#include <utility>
+
+namespace marionette {
+
+Matrix Matrix::identity(int n) {
+  Matrix m(n, n);
+  for (int i = 0; i < n; ++i) m(i, i) = 1.0;
+  return m;
+}
+
+void Matrix::resize(int rows, int cols) {
+  rows_ = rows;
+  cols_ = cols;
+  data_.resize(static_cast<std::size_t>(rows) * cols);
+}
+
+void Matrix::fill(double value) {
+  std::fill(data_.begin(), data_.end(), value);
+}
+
+Matrix Matrix::operator*(const Matrix& b) const {
+  assert(cols_ == b.rows_);
+  Matrix c(rows_, b.cols_);
+  for (int i = 0; i < rows_; ++i)
+    for (int k = 0; k < cols_; ++k) {
+      const double aik = (*this)(i, k);
+      for (int j = 0; j < b.cols_; ++j) c(i, j) += aik * b(k, j);
+    }
+  return c;
+}
+
+Matrix Matrix::transposed() const {
+  Matrix t(cols_, rows_);
+  for (int i = 0; i < rows_; ++i)
+    for (int j = 0; j < cols_; ++j) t(j, i) = (*this)(i, j);
+  return t;
+}
+
+double Matrix::max_abs() const {
+  double m = 0.0;
+  for (double v : data_) m = std::max(m, std::abs(v));
+  return m;
+}
+
+bool lu_factor(double* a, int n, int* pivots) {
+  // scale for the singularity test: the largest entry of the input
+  double scale = 0.0;
+  for (int i = 0; i < n * n; ++i) scale = std::max(scale, std::abs(a[i]));
+  const double threshold = kSingularPivotRelative * scale;
+  if (!(scale > 0.0) || !std::isfinite(scale)) return false;
+
+  for (int k = 0; k < n; ++k) {
+    // partial pivoting: bring the largest |a(i,k)|, i >= k, to the diagonal
+    int p = k;
+    double best = std::abs(a[k * n + k]);
+    for (int i = k + 1; i < n; ++i) {
+      const double v = std::abs(a[i * n + k]);
+      if (v > best) best = v, p = i;
+    }
+    pivots[k] = p;
+    if (!(best > threshold)) return false;
+    if (p != k)
+      for (int j = 0; j < n; ++j) std::swap(a[k * n + j], a[p * n + j]);
+
+    // eliminate below the pivot; multipliers are stored in place (the unit-lower L)
+    const double inv = 1.0 / a[k * n + k];
+    for (int i = k + 1; i < n; ++i) {
+      double* row_i = a + i * n;
+      const double l = row_i[k] * inv;
+      row_i[k] = l;
+      if (l == 0.0) continue;
+      const double* row_k = a + k * n;
+      for (int j = k + 1; j < n; ++j) row_i[j] -= l * row_k[j];
+    }
+  }
+  return true;
+}
+
+void lu_solve(const double* lu, int n, const int* pivots, double* b) {
+  // apply the row swaps, then forward-substitute L y = P b, then back-substitute U x = y
+  for (int k = 0; k < n; ++k)
+    if (pivots[k] != k) std::swap(b[k], b[pivots[k]]);
+  for (int i = 1; i < n; ++i) {
+    double s = b[i];
+    for (int j = 0; j < i; ++j) s -= lu[i * n + j] * b[j];
+    b[i] = s;
+  }
+  for (int i = n - 1; i >= 0; --i) {
+    double s = b[i];
+    for (int j = i + 1; j < n; ++j) s -= lu[i * n + j] * b[j];
+    b[i] = s / lu[i * n + i];
+  }
+}
+
+LuFactor lu_factor(const Matrix& a) {
+  assert(a.rows() == a.cols());
+  LuFactor f;
+  f.lu = a;
+  f.pivots.assign(static_cast<std::size_t>(a.rows()), 0);
+  f.ok = lu_factor(f.lu.data(), a.rows(), f.pivots.data());
+  return f;
+}
+
+bool lu_solve(const LuFactor& f, const std::vector<double>& b, std::vector<double>& x) {
+  if (!f.ok || static_cast<int>(b.size()) != f.lu.rows()) return false;
+  x = b;
+  lu_solve(f.lu.data(), f.lu.rows(), f.pivots.data(), x.data());
+  return true;
+}
+
+bool solve_linear(const Matrix& a, const std::vector<double>& b, std::vector<double>& x) {
+  return lu_solve(lu_factor(a), b, x);
+}
+
+}  // namespace marionette

@@ -1,0 +1,118 @@
+// marionette solve, run as a user would.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "json_reader.hpp"
+#include "run_command.hpp"
+
+namespace marionette {
+namespace {
+
+using test::marionette_exe;
+using test::run_command;
+
+double distance(const std::vector<double>& a, const std::vector<double>& b) {
+  return std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) +
+                   (a[2] - b[2]) * (a[2] - b[2]));
+}
+
+TEST(SolveCommand, ReachableTargetConverges) {
+  // the forearm tip to (0.7, 0, 1.8): q = (90deg, -90deg) is one solution
+  const auto r =
+      run_command(marionette_exe() + " solve --model arm2 --pin forearm:0.7,0,0=0.7,0,1.8 --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto doc = test::parse_json(r.out);
+  ASSERT_TRUE(doc.has_value()) << r.out;
+  const auto& j = *doc;
+  EXPECT_TRUE(j["converged"].boolean);
+  EXPECT_LE(j["residual"].number, 1e-9);
+  EXPECT_GT(j["iterations"].number, 0);
+  EXPECT_GE(j["time_us"].number, 0);
+  EXPECT_EQ(j["q"].numbers().size(), 2u);
+  ASSERT_EQ(j["pins"].size(), 1u);
+  EXPECT_EQ(j["pins"][0]["link"].string, "forearm");
+  EXPECT_LE(distance(j["pins"][0]["target"].numbers(), j["pins"][0]["reached"].numbers()), 1e-9);
+}
+
+TEST(SolveCommand, UnreachableReportsNotConvergedWithExitZero) {
+  const auto r = run_command(
+      marionette_exe() + " solve --model arm2 --pin forearm:0.7,0,0=3,0,1 --damping 0.01 --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto doc = test::parse_json(r.out);
+  ASSERT_TRUE(doc.has_value());
+  EXPECT_FALSE((*doc)["converged"].boolean);
+  EXPECT_NEAR((*doc)["residual"].number, 1.5, 1e-5);
+}
+
+TEST(SolveCommand, OptionsAreHonoured) {
+  // chain10, two pins, custom weights, start pose and COM: checks every option parses and runs
+  const auto r = run_command(marionette_exe() +
+                             " solve --model chain10 --pin link10:0,0,0.2=0.5,0,1.5 "
+                             "--pin link5:0,0,0=0.1,0,0.8 --weights 5,1,1,1,1,1,1,1,1,1 "
+                             "--q0 0.1,0.1,0.1,0.1,0.1,0.1,0.1,0.1,0.1,0.1 --iterations 2000 "
+                             "--tol 1e-10 --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto doc = test::parse_json(r.out);
+  ASSERT_TRUE(doc.has_value());
+  EXPECT_TRUE((*doc)["converged"].boolean);
+  EXPECT_LE((*doc)["residual"].number, 1e-10);
+  EXPECT_EQ((*doc)["pins"].size(), 2u);
+  // --iterations 1 stops after one step
+  const auto one =
+      run_command(marionette_exe() +
+                  " solve --model chain10 --pin link10:0,0,0.2=0.5,0,1.5 --iterations 1 --json");
+  const auto d1 = test::parse_json(one.out);
+  ASSERT_TRUE(d1.has_value());
+  EXPECT_EQ((*d1)["iterations"].number, 1);
+  EXPECT_FALSE((*d1)["converged"].boolean);
+}
+
+TEST(SolveCommand, BadInputExitsTwoWithOneLine) {
+  struct Case {
+    std::string args, message;
+  };
+  const std::string p = " --pin forearm:0.7,0,0=0.7,0,1.8";
+  const Case cases[] = {
+      {"--model /nonexistent/m.model" + p,
+       "marionette solve: /nonexistent/m.model: cannot open (No such file or directory)\n"},
+      {"--model arm2 --pin hand:0,0,0=1,1,1",
+       "marionette solve: --pin: unknown link 'hand' (links: base, upper_arm, forearm)\n"},
+      {"--model arm2 --pin forearm:0,0=1,1,1",
+       "marionette solve: --pin: expected 3 numbers lx,ly,lz after 'LINK:', got '0,0'\n"},
+      {"--model arm2 --pin forearm:0,0,0=1,1,abc",
+       "marionette solve: --pin: expected 3 numbers wx,wy,wz after '=', got '1,1,abc'\n"},
+      {"--model arm2 --pin forearm",
+       "marionette solve: --pin: expected LINK:lx,ly,lz=wx,wy,wz, got 'forearm'\n"},
+      {"--model arm2" + p + " --damping -1",
+       "marionette solve: --damping: expected a positive number, got '-1'\n"},
+      {"--model arm2" + p + " --damping 1e-3x",
+       "marionette solve: --damping: expected a positive number, got '1e-3x'\n"},
+      {"--model arm2" + p + " --weights 1",
+       "marionette solve: --weights: expected 2 numbers (one per DOF), got 1\n"},
+      {"--model arm2" + p + " --iterations 0",
+       "marionette solve: --iterations: expected a positive whole number, got '0'\n"},
+      {"--model arm2" + p + " --com-xy 1",
+       "marionette solve: --com-xy: expected 2 numbers (x,y), got 1\n"},
+      {"--model arm2", "marionette solve: nothing to solve: give --pin or --com-xy\n"},
+      {"--model " + test::test_data_dir() + "/malformed.model" + p,
+       "marionette solve: " + test::test_data_dir() +
+           "/malformed.model:7: expected 3 numbers x y z after 'axis', got 2 values\n"},
+  };
+  for (const Case& c : cases) {
+    const auto r = run_command(marionette_exe() + " solve " + c.args);
+    EXPECT_EQ(r.exit_code, 2) << c.args;
+    EXPECT_EQ(r.err, c.message) << c.args;
+  }
+}
+
+TEST(SolveCommand, HelpListsEveryOption) {
+  const auto r = run_command(marionette_exe() + " solve --help");
+  ASSERT_EQ(r.exit_code, 0);
+  for (const char* opt : {"--model", "--pin", "--com-xy", "--damping", "--weights", "--q0",
+                          "--iterations", "--tol", "--json"})
+    EXPECT_NE(r.out.find(opt), std::string::npos) << opt;
+}
+
+}  // namespace
+}  // namespace marionette

@@ -1,0 +1,216 @@
+#include "marionette/dls.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "test_models.hpp"
+
+namespace marionette {
+namespace {
+
+// Reachable targets must be met to this, metres (the bar).
+constexpr double kConvergedTolerance = 1e-9;
+// After settling on an unreachable target, further steps may move q by at most this (radians).
+constexpr double kSettledJointMotion = 1e-9;
+
+bool all_finite(const std::vector<double>& q) {
+  for (double v : q)
+    if (!std::isfinite(v)) return false;
+  return true;
+}
+
+// Where p_body of `link` lands at a random pose within half the joint ranges: a target the model
+// can reach. (DLS is a local method: from a straight start, targets that need the chain folded
+// against its limits can end in a local minimum; restarts from random seeds handle those.)
+Vec3 reachable_target(const Skeleton& s, int link, const Vec3& p_body, std::mt19937& rng) {
+  Pose pose(s);
+  pose.q = test::random_q(s, rng, 1.5, 0.5);
+  forward_kinematics(s, pose);
+  return point_world(pose, link, p_body);
+}
+
+TEST(Dls, Arm2ReachesRandomTargetsOverDetermined) {
+  // one pin = 3 rows > 2 DOF: the N x N system
+  const Model m = test::load_bundled("arm2.model");
+  const Skeleton& s = m.skeleton;
+  const int forearm = s.find_link("forearm");
+  std::mt19937 rng(11);
+  for (int trial = 0; trial < 20; ++trial) {
+    DlsSolver solver(s);
+    solver.settings().tolerance = kConvergedTolerance;
+    const Vec3 tip(0.7, 0, 0);
+    solver.constraints().pins.push_back({forearm, tip, reachable_target(s, forearm, tip, rng)});
+    Pose pose(s);
+    const SolveResult r = solver.solve(pose);
+    EXPECT_TRUE(r.converged) << "trial " << trial << " residual " << r.residual;
+    EXPECT_LE(r.residual, kConvergedTolerance);
+    EXPECT_FALSE(solver.last_step().under_determined);
+  }
+}
+
+TEST(Dls, Arm2TwoPinsOverDetermined) {
+  // pins on the elbow end of the upper arm and on the forearm tip, from one reachable pose
+  const Model m = test::load_bundled("arm2.model");
+  const Skeleton& s = m.skeleton;
+  const int upper = s.find_link("upper_arm"), fore = s.find_link("forearm");
+  Pose goal(s);
+  goal.q = {0.6, -1.1};
+  forward_kinematics(s, goal);
+  DlsSolver solver(s);
+  solver.settings().tolerance = kConvergedTolerance;
+  solver.constraints().pins = {{upper, {0.8, 0, 0}, point_world(goal, upper, {0.8, 0, 0})},
+                               {fore, {0.7, 0, 0}, point_world(goal, fore, {0.7, 0, 0})}};
+  Pose pose(s);
+  const SolveResult r = solver.solve(pose);
+  EXPECT_TRUE(r.converged) << r.residual;
+  EXPECT_EQ(solver.last_step().rows, 6);
+  EXPECT_FALSE(solver.last_step().under_determined);
+  EXPECT_NEAR(pose.q[0], 0.6, 1e-8);
+  EXPECT_NEAR(pose.q[1], -1.1, 1e-8);
+}
+
+TEST(Dls, Chain10OnePinUnderDetermined) {
+  const Model m = test::load_bundled("chain10.model");
+  const Skeleton& s = m.skeleton;
+  const int tip_link = s.find_link("link10");
+  std::mt19937 rng(12);
+  for (int trial = 0; trial < 20; ++trial) {
+    DlsSolver solver(s);
+    solver.settings().tolerance = kConvergedTolerance;
+    const Vec3 tip(0, 0, 0.2);
+    solver.constraints().pins.push_back({tip_link, tip, reachable_target(s, tip_link, tip, rng)});
+    Pose pose(s);  // straight up: a singular start
+    const SolveResult r = solver.solve(pose);
+    EXPECT_TRUE(r.converged) << "trial " << trial << " residual " << r.residual;
+    EXPECT_TRUE(solver.last_step().under_determined);
+    EXPECT_EQ(solver.last_step().rows, 3);
+    for (int k = 0; k < s.dof_count(); ++k) {
+      EXPECT_GE(pose.q[k], s.lower(k));
+      EXPECT_LE(pose.q[k], s.upper(k));
+    }
+  }
+}
+
+TEST(Dls, UnreachableTargetSettlesAtClosestPose) {
+  // arm2 reaches 1.5 m from the shoulder at (0, 0, 1); a target 3 m out along x is unreachable,
+  // and the closest pose is the arm straight toward it, 1.5 m short.
+  const Model m = test::load_bundled("arm2.model");
+  const Skeleton& s = m.skeleton;
+  const int fore = s.find_link("forearm");
+  for (double damping : {1e-6, 1e-3, 1e-1}) {
+    DlsSolver solver(s);
+    solver.settings().damping = damping;
+    solver.constraints().pins.push_back({fore, {0.7, 0, 0}, {3.0, 0, 1.0}});
+    Pose pose(s);
+    pose.q = {0.3, 0.4};
+    forward_kinematics(s, pose);
+    const SolveResult r = solver.solve(pose);
+    EXPECT_FALSE(r.converged);
+    EXPECT_NEAR(r.residual, 1.5, 1e-6) << "damping " << damping;
+    ASSERT_TRUE(all_finite(pose.q));
+    // settled: more steps neither move the joints nor change the residual
+    const std::vector<double> settled = pose.q;
+    double last = r.residual;
+    for (int i = 0; i < 100; ++i) {
+      const double res = solver.step(pose);
+      EXPECT_LE(res, last + 1e-12);
+      last = res;
+    }
+    for (int k = 0; k < s.dof_count(); ++k)
+      EXPECT_NEAR(pose.q[k], settled[k], kSettledJointMotion) << "damping " << damping;
+  }
+}
+
+TEST(Dls, UnreachableFromSingularStartWithTinyDamping) {
+  // chain10 starts straight up (singular) and is asked to reach far past its tip: no NaN, and the
+  // residual never grows from one step to the next
+  const Model m = test::load_bundled("chain10.model");
+  const Skeleton& s = m.skeleton;
+  DlsSolver solver(s);
+  solver.settings().damping = 1e-9;
+  solver.constraints().pins.push_back({s.find_link("link10"), {0, 0, 0.2}, {0.1, 0, 5.0}});
+  Pose pose(s);
+  double last = solver.residual(pose);
+  for (int i = 0; i < 500; ++i) {
+    const double res = solver.step(pose);
+    ASSERT_TRUE(all_finite(pose.q)) << "step " << i;
+    ASSERT_LE(res, last + 1e-12) << "step " << i;
+    last = res;
+  }
+  // straight up is the closest pose: 5.0 - 2.1 (tip height) away, 0.1 to the side
+  EXPECT_NEAR(last, std::hypot(0.1, 5.0 - 2.1), 1e-3);
+}
+
+TEST(Dls, JointLimitsAreRespected) {
+  const Model m = test::load_bundled("chain10.model");
+  const Skeleton& s = m.skeleton;
+  DlsSolver solver(s);
+  // a target below the base makes every joint want to fold past 120 degrees
+  solver.constraints().pins.push_back({s.find_link("link10"), {0, 0, 0.2}, {0.0, 0, -1.0}});
+  Pose pose(s);
+  pose.q.assign(10, 0.3);
+  forward_kinematics(s, pose);
+  for (int i = 0; i < 300; ++i) {
+    solver.step(pose);
+    for (int k = 0; k < s.dof_count(); ++k) {
+      ASSERT_GE(pose.q[k], s.lower(k));
+      ASSERT_LE(pose.q[k], s.upper(k));
+    }
+  }
+}
+
+TEST(Dls, ComConstraintHoldsTheCentreOfMass) {
+  const Skeleton s = test::make_mixed_tree();
+  DlsSolver solver(s);
+  solver.settings().tolerance = kConvergedTolerance;
+  Pose pose(s);
+  const Vec3 com0 = center_of_mass(s, pose);
+  solver.constraints().com = {true, com0.x + 0.05, com0.y - 0.03};
+  const SolveResult r = solver.solve(pose);
+  EXPECT_TRUE(r.converged) << r.residual;
+  const Vec3 com = center_of_mass(s, pose);
+  EXPECT_NEAR(com.x, com0.x + 0.05, kConvergedTolerance);
+  EXPECT_NEAR(com.y, com0.y - 0.03, kConvergedTolerance);
+}
+
+TEST(Dls, HeavyJointsMoveLess) {
+  // one pin on chain10's tip asks for a small move. Unweighted, the base joint (lever ~2 m) moves
+  // ~10x more than the tip joint (lever 0.2 m); with w_1 = 100 it moves ~10x less.
+  const Model m = test::load_bundled("chain10.model");
+  const Skeleton& s = m.skeleton;
+  const int link = s.find_link("link10");
+  for (double heavy : {1.0, 100.0}) {
+    DlsSolver solver(s);
+    solver.weights()[0] = heavy;
+    Pose pose(s);
+    pose.q.assign(10, 0.1);
+    forward_kinematics(s, pose);
+    const Vec3 tip = point_world(pose, link, {0, 0, 0.2});
+    solver.constraints().pins.push_back({link, {0, 0, 0.2}, tip + Vec3(-1e-3, 0, 0)});
+    const std::vector<double> q0 = pose.q;
+    solver.step(pose);
+    const double d0 = std::abs(pose.q[0] - q0[0]), d9 = std::abs(pose.q[9] - q0[9]);
+    if (heavy == 1.0) {
+      EXPECT_GT(d0, d9);  // unweighted, the joint farthest from the tip moves most
+    } else {
+      EXPECT_LT(d0, d9);  // 100 times heavier, it moves less than the tip joint
+    }
+  }
+}
+
+TEST(Dls, StepDoesNotAllocateAfterWarmUp) {
+  // checked by the allocation-counting test binary (dls_alloc_test.cpp); here: same answer twice
+  const Model m = test::load_bundled("chain10.model");
+  DlsSolver a(m.skeleton), b(m.skeleton);
+  const Pin pin{m.skeleton.find_link("link10"), {0, 0, 0.2}, {0.5, 0, 1.5}};
+  a.constraints().pins.push_back(pin);
+  b.constraints().pins.push_back(pin);
+  Pose pa(m.skeleton), pb(m.skeleton);
+  for (int i = 0; i < 10; ++i) a.step(pa), b.step(pb);
+  EXPECT_EQ(pa.q, pb.q);  // deterministic
+}
+
+}  // namespace
+}  // namespace marionette

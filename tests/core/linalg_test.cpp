@@ -1,0 +1,120 @@
+#include "marionette/linalg.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+namespace marionette {
+namespace {
+
+// Solutions of well-conditioned systems must be right to this (relative to |x|).
+constexpr double kSolveTolerance = 1e-12;
+// An 8x8 Hilbert matrix has condition ~1.5e10, so about 16 - 10 = 6 correct digits remain.
+constexpr double kHilbertTolerance = 1e-5;
+
+std::vector<double> multiply(const Matrix& a, const std::vector<double>& x) {
+  std::vector<double> b(static_cast<std::size_t>(a.rows()), 0.0);
+  for (int i = 0; i < a.rows(); ++i)
+    for (int j = 0; j < a.cols(); ++j) b[i] += a(i, j) * x[j];
+  return b;
+}
+
+TEST(Lu, IdentityGivesRightHandSide) {
+  const Matrix a = Matrix::identity(5);
+  const std::vector<double> b = {1, -2, 3.5, 0, 7};
+  std::vector<double> x;
+  ASSERT_TRUE(solve_linear(a, b, x));
+  for (int i = 0; i < 5; ++i) EXPECT_DOUBLE_EQ(x[i], b[i]);
+}
+
+TEST(Lu, KnownThreeByThree) {
+  // [2 1 1; 4 -6 0; -2 7 2] x = [5 -2 9] has the solution x = (1, 1, 2):
+  // 2+1+2 = 5, 4-6+0 = -2, -2+7+4 = 9.
+  Matrix a(3, 3);
+  const double v[9] = {2, 1, 1, 4, -6, 0, -2, 7, 2};
+  for (int i = 0; i < 9; ++i) a(i / 3, i % 3) = v[i];
+  std::vector<double> x;
+  ASSERT_TRUE(solve_linear(a, {5, -2, 9}, x));
+  EXPECT_NEAR(x[0], 1.0, kSolveTolerance);
+  EXPECT_NEAR(x[1], 1.0, kSolveTolerance);
+  EXPECT_NEAR(x[2], 2.0, kSolveTolerance);
+}
+
+TEST(Lu, RandomMatricesMultiplyBack) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int n : {1, 2, 3, 4, 6, 10, 25, 60}) {
+    Matrix a(n, n);
+    for (int i = 0; i < n; ++i)
+      for (int j = 0; j < n; ++j) a(i, j) = u(rng);
+    for (int i = 0; i < n; ++i) a(i, i) += 2.0;  // keep the condition number moderate
+    std::vector<double> x_true(static_cast<std::size_t>(n));
+    for (double& v : x_true) v = u(rng);
+    const std::vector<double> b = multiply(a, x_true);
+    std::vector<double> x;
+    ASSERT_TRUE(solve_linear(a, b, x)) << "n = " << n;
+    const std::vector<double> back = multiply(a, x);
+    for (int i = 0; i < n; ++i) {
+      EXPECT_NEAR(back[i], b[i], kSolveTolerance * 10) << "n = " << n;
+      EXPECT_NEAR(x[i], x_true[i], 1e-10) << "n = " << n;
+    }
+  }
+}
+
+TEST(Lu, SingularMatrixIsReported) {
+  // row 3 = row 1 + row 2
+  Matrix a(3, 3);
+  const double v[9] = {1, 2, 3, 4, 5, 6, 5, 7, 9};
+  for (int i = 0; i < 9; ++i) a(i / 3, i % 3) = v[i];
+  EXPECT_FALSE(lu_factor(a).ok);
+  std::vector<double> x;
+  EXPECT_FALSE(solve_linear(a, {1, 2, 3}, x));
+  EXPECT_FALSE(lu_factor(Matrix(4, 4, 0.0)).ok);  // the zero matrix
+}
+
+TEST(Lu, ZeroDiagonalNeedsPivoting) {
+  // a(0,0) = 0: without row exchanges the first step would divide by zero.
+  // [0 1; 1 0] x = [2 3] -> x = (3, 2)
+  Matrix a(2, 2);
+  a(0, 1) = 1.0;
+  a(1, 0) = 1.0;
+  const LuFactor f = lu_factor(a);
+  ASSERT_TRUE(f.ok);
+  EXPECT_EQ(f.pivots[0], 1);  // row 1 was brought up
+  std::vector<double> x;
+  ASSERT_TRUE(lu_solve(f, {2, 3}, x));
+  EXPECT_NEAR(x[0], 3.0, kSolveTolerance);
+  EXPECT_NEAR(x[1], 2.0, kSolveTolerance);
+}
+
+TEST(Lu, IllConditionedHilbert8) {
+  const int n = 8;
+  Matrix h(n, n);
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) h(i, j) = 1.0 / (i + j + 1);
+  const std::vector<double> ones(n, 1.0);
+  const std::vector<double> b = multiply(h, ones);
+  std::vector<double> x;
+  ASSERT_TRUE(solve_linear(h, b, x)) << "Hilbert 8x8 is ill-conditioned, not singular";
+  for (int i = 0; i < n; ++i) EXPECT_NEAR(x[i], 1.0, kHilbertTolerance);
+}
+
+TEST(Lu, NonFiniteInputIsSingular) {
+  Matrix a = Matrix::identity(2);
+  a(0, 1) = std::numeric_limits<double>::infinity();
+  EXPECT_FALSE(lu_factor(a).ok);
+}
+
+TEST(Matrix, MultiplyAndTranspose) {
+  Matrix a(2, 3);
+  for (int i = 0; i < 6; ++i) a(i / 3, i % 3) = i + 1;  // [1 2 3; 4 5 6]
+  const Matrix ata = a.transposed() * a;                // 3x3
+  ASSERT_EQ(ata.rows(), 3);
+  EXPECT_DOUBLE_EQ(ata(0, 0), 1 + 16);
+  EXPECT_DOUBLE_EQ(ata(1, 2), 2 * 3 + 5 * 6);
+  EXPECT_DOUBLE_EQ(a.max_abs(), 6.0);
+}
+
+}  // namespace
+}  // namespace marionette
