@@ -57,8 +57,9 @@ class DlsSolver {
   const DlsSettings& settings() const { return settings_; }
   Constraints& constraints() { return constraints_; }
   const Constraints& constraints() const { return constraints_; }
-  // Per-DOF weights w_k (> 0), initially the skeleton's.
-  std::vector<double>& weights() { return weights_; }
+  // Per-DOF weights w_k (> 0), initially the skeleton's. set_weights needs dof_count() of them.
+  const std::vector<double>& weights() const { return weights_; }
+  void set_weights(std::vector<double> weights);
 
   // One incremental update toward the targets. Expects forward kinematics current for pose.q (as
   // after Pose's constructor, forward_kinematics or a previous step) and leaves it current.
@@ -78,8 +79,14 @@ class DlsSolver {
   const StepInfo& last_step() const { return last_step_; }
 
  private:
-  // Solves for dtheta over the free DOF; false if the system is singular or not finite.
-  bool solve_free(int rows, double damping);
+  void size_workspace(int rows, int dof);
+  // dtheta for the damped system of the m x n Jacobian `jac` (row-major), weights w and 1 / w
+  // (unit: all weights 1), right-hand side dp_; false if singular or not finite.
+  bool solve_dense(const double* jac, int m, int n, const double* w, const double* inv_w, bool unit,
+                   double damping, double* dtheta);
+  // Locks the DOF that dtheta_ would take past a limit and re-solves for the others until none
+  // would; false if a re-solve fails.
+  bool solve_with_locking(const std::vector<double>& q, double damping);
   double squared_error(int rows) const;
   // the guard's answer to an undone step: damp harder next time
   void reject_step();
@@ -87,13 +94,16 @@ class DlsSolver {
   const Skeleton& skeleton_;
   DlsSettings settings_;
   Constraints constraints_;
-  std::vector<double> weights_;
+  std::vector<double> weights_, inv_weights_;
+  bool unit_weights_ = true;
   double damping_scale_ = 1.0;
   double damping_growth_ = 2.0;
   StepInfo last_step_;
 
-  // workspace, sized on first use for (rows, dof)
-  std::vector<double> error_, dp_, jacobian_, system_, rhs_, dtheta_, q_before_;
+  // workspace, sized when the number of rows or DOF changes
+  int ws_rows_ = -1, ws_dof_ = -1;
+  std::vector<double> error_, dp_, jacobian_, scaled_, system_, rhs_, dtheta_, q_before_;
+  std::vector<double> compact_, compact_w_, compact_inv_w_, compact_dtheta_;
   std::vector<int> pivots_, free_;
   std::vector<char> locked_;
   ComScratch com_scratch_;

@@ -112,6 +112,9 @@ class Skeleton {
   const Vec3& offset_in_parent(int i) const { return offset_[i]; }
   int dof_offset(int i) const { return dof_offset_[i]; }
   int dof_count(int i) const { return dof_offset_[i + 1] - dof_offset_[i]; }
+  // For a revolute or prismatic joint whose axis is +-x, +-y or +-z: +-(1 + index of the axis);
+  // 0 for any other axis. Forward kinematics takes a cheaper path for aligned axes.
+  int aligned_axis(int i) const { return aligned_axis_[i]; }
 
   // per DOF
   int dof_joint(int k) const { return dof_joint_[k]; }
@@ -120,6 +123,10 @@ class Skeleton {
   double lower(int k) const { return lower_[k]; }
   double upper(int k) const { return upper_[k]; }
   bool has_limits(int k) const;
+  // the DOF with at least one finite limit, in order
+  std::span<const int> limited_dofs() const { return limited_dofs_; }
+  // the spherical and free joints (whose rotation vectors may need re-centring)
+  std::span<const int> rotation_vector_joints() const { return rotation_vector_joints_; }
   double weight(int k) const { return weight_[k]; }
   std::span<const double> lower_limits() const { return lower_; }
   std::span<const double> upper_limits() const { return upper_; }
@@ -158,6 +165,8 @@ class Skeleton {
   std::vector<int> child_index_;
   std::vector<Vec3> center_, axis_, offset_;
   std::vector<int> dof_offset_;  // size joint_count + 1
+  std::vector<signed char> aligned_axis_;
+  std::vector<int> limited_dofs_, rotation_vector_joints_;
   std::vector<int> dof_joint_;
   std::vector<char> dof_rotation_;
   std::vector<double> lower_, upper_, weight_;

@@ -66,7 +66,7 @@ int run(const ParsedArgs& args, std::ostream& out, std::ostream& err) {
     if (!values) return bad(err, values.error());
     for (double v : *values)
       if (!(v > 0.0)) return bad(err, "--weights: every weight must be positive");
-    solver.weights() = std::move(values).value();
+    solver.set_weights(std::move(values).value());
   }
   Pose pose(s);
   if (const auto q0 = args.get("q0")) {

@@ -1,4 +1,9 @@
 // Damped least-squares IK step and solve; the math and the safeguards are described in dls.hpp.
+//
+// The step is the hot path of the window (several per frame) and allocates nothing once its
+// workspace is sized. Its cost is forward kinematics + the constraint Jacobian + the small system:
+//   M <= N: A = J W^-1 J^T + d I (M x M), y = A^-1 dp, dtheta = W^-1 J^T y
+//   M >  N: A = J^T J + d W (N x N),      dtheta = A^-1 J^T dp
 #include "marionette/dls.hpp"
 
 #include <algorithm>
@@ -21,15 +26,60 @@ constexpr double kMaxDampingScale = 1e12;
 constexpr int kSettledSteps = 10;
 constexpr double kSettledJointStep = 1e-12;
 
+// a . b over n entries; four partial sums let the additions overlap
+inline double dot(const double* a, const double* b, int n) {
+  double s0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0;
+  int k = 0;
+  for (; k + 4 <= n; k += 4) {
+    s0 += a[k] * b[k];
+    s1 += a[k + 1] * b[k + 1];
+    s2 += a[k + 2] * b[k + 2];
+    s3 += a[k + 3] * b[k + 3];
+  }
+  for (; k < n; ++k) s0 += a[k] * b[k];
+  return (s0 + s1) + (s2 + s3);
+}
+
 }  // namespace
 
-DlsSolver::DlsSolver(const Skeleton& skeleton)
-    : skeleton_(skeleton), weights_(skeleton.weights().begin(), skeleton.weights().end()) {}
+DlsSolver::DlsSolver(const Skeleton& skeleton) : skeleton_(skeleton) {
+  set_weights(std::vector<double>(skeleton.weights().begin(), skeleton.weights().end()));
+}
+
+void DlsSolver::set_weights(std::vector<double> weights) {
+  weights_ = std::move(weights);
+  inv_weights_.resize(weights_.size());
+  unit_weights_ = true;
+  for (std::size_t k = 0; k < weights_.size(); ++k) {
+    inv_weights_[k] = 1.0 / weights_[k];
+    unit_weights_ = unit_weights_ && weights_[k] == 1.0;
+  }
+}
+
+void DlsSolver::size_workspace(int m, int n) {
+  const std::size_t um = static_cast<std::size_t>(m), un = static_cast<std::size_t>(n);
+  const std::size_t big = static_cast<std::size_t>(std::max(m, n));
+  error_.resize(um);
+  dp_.resize(um);
+  jacobian_.resize(um * un);
+  scaled_.resize(um * un);
+  compact_.resize(um * un);
+  system_.resize(big * big);
+  rhs_.resize(big);
+  pivots_.resize(big);
+  dtheta_.resize(un);
+  q_before_.resize(un);
+  compact_w_.resize(un);
+  compact_inv_w_.resize(un);
+  compact_dtheta_.resize(un);
+  locked_.resize(un);
+  free_.reserve(un);
+  ws_rows_ = m;
+  ws_dof_ = n;
+}
 
 double DlsSolver::squared_error(int rows) const {
-  double s = 0.0;
-  for (int i = 0; i < rows; ++i) s += error_[i] * error_[i];
-  return s;
+  return dot(error_.data(), error_.data(), rows);
 }
 
 double DlsSolver::residual(const Pose& pose) {
@@ -38,80 +88,127 @@ double DlsSolver::residual(const Pose& pose) {
   return max_constraint_error(constraints_, error_.data());
 }
 
-bool DlsSolver::solve_free(int m, double damping) {
-  const int n = skeleton_.dof_count();
-  const int nf = static_cast<int>(free_.size());
-  const double* jac = jacobian_.data();
+bool DlsSolver::solve_dense(const double* jac, int m, int n, const double* w, const double* inv_w,
+                            bool unit, double damping, double* dtheta) {
   double* a = system_.data();
   double* x = rhs_.data();
-
-  if (m <= nf) {
-    // under-determined: (J W^-1 J^T + d I) y = dp, dtheta = W^-1 J^T y
-    for (int r = 0; r < m; ++r)
-      for (int c = r; c < m; ++c) {
-        const double* jr = jac + r * n;
-        const double* jc = jac + c * n;
-        double s = 0.0;
-        for (int k : free_) s += jr[k] * jc[k] / weights_[k];
-        a[r * m + c] = s;
-        a[c * m + r] = s;
+  if (m <= n) {
+    // under-determined: (J W^-1 J^T + d I) y = dp, dtheta = W^-1 J^T y; jw = J W^-1
+    const double* jw = jac;
+    if (!unit) {
+      for (int r = 0; r < m; ++r)
+        for (int k = 0; k < n; ++k) scaled_[r * n + k] = jac[r * n + k] * inv_w[k];
+      jw = scaled_.data();
+    }
+    if (m == 3) {
+      // one pin: the six distinct entries in one pass over the columns
+      double a00 = 0, a01 = 0, a02 = 0, a11 = 0, a12 = 0, a22 = 0;
+      const double *j0 = jac, *j1 = jac + n, *j2 = jac + 2 * n;
+      const double *w0 = jw, *w1 = jw + n, *w2 = jw + 2 * n;
+      for (int k = 0; k < n; ++k) {
+        a00 += w0[k] * j0[k];
+        a01 += w0[k] * j1[k];
+        a02 += w0[k] * j2[k];
+        a11 += w1[k] * j1[k];
+        a12 += w1[k] * j2[k];
+        a22 += w2[k] * j2[k];
       }
+      a[0] = a00, a[1] = a01, a[2] = a02;
+      a[3] = a01, a[4] = a11, a[5] = a12;
+      a[6] = a02, a[7] = a12, a[8] = a22;
+    } else {
+      for (int r = 0; r < m; ++r)
+        for (int c = r; c < m; ++c) a[r * m + c] = a[c * m + r] = dot(jw + r * n, jac + c * n, n);
+    }
     for (int r = 0; r < m; ++r) a[r * m + r] += damping, x[r] = dp_[r];
     if (!lu_factor(a, m, pivots_.data())) return false;
     lu_solve(a, m, pivots_.data(), x);
-    for (int k : free_) {
+    for (int k = 0; k < n; ++k) {
       double s = 0.0;
-      for (int r = 0; r < m; ++r) s += jac[r * n + k] * x[r];
-      dtheta_[k] = s / weights_[k];
+      for (int r = 0; r < m; ++r) s += jw[r * n + k] * x[r];
+      dtheta[k] = s;
     }
   } else {
-    // over-determined: (J^T J + d W) dtheta = J^T dp
-    for (int i = 0; i < nf; ++i) {
-      const int ki = free_[i];
-      for (int j = i; j < nf; ++j) {
-        const int kj = free_[j];
-        double s = 0.0;
-        for (int r = 0; r < m; ++r) s += jac[r * n + ki] * jac[r * n + kj];
-        a[i * nf + j] = s;
-        a[j * nf + i] = s;
+    // over-determined: (J^T J + d W) dtheta = J^T dp, accumulated row by row of J
+    std::fill(a, a + n * n, 0.0);
+    std::fill(x, x + n, 0.0);
+    for (int r = 0; r < m; ++r) {
+      const double* jr = jac + r * n;
+      for (int i = 0; i < n; ++i) {
+        const double ji = jr[i];
+        if (ji == 0.0) continue;
+        double* ai = a + i * n;
+        for (int j = i; j < n; ++j) ai[j] += ji * jr[j];
+        x[i] += ji * dp_[r];
       }
-      a[i * nf + i] += damping * weights_[ki];
-      double b = 0.0;
-      for (int r = 0; r < m; ++r) b += jac[r * n + ki] * dp_[r];
-      x[i] = b;
     }
-    if (!lu_factor(a, nf, pivots_.data())) return false;
-    lu_solve(a, nf, pivots_.data(), x);
-    for (int i = 0; i < nf; ++i) dtheta_[free_[i]] = x[i];
+    for (int i = 0; i < n; ++i) {
+      for (int j = 0; j < i; ++j) a[i * n + j] = a[j * n + i];
+      a[i * n + i] += damping * w[i];
+    }
+    if (!lu_factor(a, n, pivots_.data())) return false;
+    lu_solve(a, n, pivots_.data(), x);
+    std::copy(x, x + n, dtheta);
   }
-  for (int k : free_)
-    if (!std::isfinite(dtheta_[k])) return false;
+  for (int k = 0; k < n; ++k)
+    if (!std::isfinite(dtheta[k])) return false;
   return true;
+}
+
+bool DlsSolver::solve_with_locking(const std::vector<double>& q, double damping) {
+  const int n = skeleton_.dof_count();
+  const int m = ws_rows_;
+  std::fill(locked_.begin(), locked_.end(), 0);
+  for (;;) {
+    // lock the DOF that would cross a limit at it; their motion to it comes off dp
+    bool locked_any = false;
+    for (int k : skeleton_.limited_dofs()) {
+      if (locked_[k]) continue;
+      const double wanted = q[k] + dtheta_[k];
+      const double allowed = std::clamp(wanted, skeleton_.lower(k), skeleton_.upper(k));
+      if (allowed == wanted) continue;
+      locked_[k] = 1;
+      locked_any = true;
+      ++last_step_.locked;
+      dtheta_[k] = allowed - q[k];
+      for (int r = 0; r < m; ++r)
+        dp_[r] -= jacobian_[static_cast<std::size_t>(r * n + k)] * dtheta_[k];
+    }
+    if (!locked_any) return true;
+
+    // re-solve over the free DOF, on a compacted copy of their columns
+    free_.clear();
+    for (int k = 0; k < n; ++k)
+      if (!locked_[k]) free_.push_back(k);
+    const int nf = static_cast<int>(free_.size());
+    last_step_.free_dof = nf;
+    last_step_.under_determined = m <= nf;
+    if (nf == 0) return true;
+    bool unit = true;
+    for (int f = 0; f < nf; ++f) {
+      const int k = free_[f];
+      for (int r = 0; r < m; ++r)
+        compact_[r * nf + f] = jacobian_[static_cast<std::size_t>(r * n + k)];
+      compact_w_[f] = weights_[k];
+      compact_inv_w_[f] = inv_weights_[k];
+      unit = unit && weights_[k] == 1.0;
+    }
+    if (!solve_dense(compact_.data(), m, nf, compact_w_.data(), compact_inv_w_.data(), unit,
+                     damping, compact_dtheta_.data()))
+      return false;
+    for (int f = 0; f < nf; ++f) dtheta_[free_[f]] = compact_dtheta_[f];
+  }
 }
 
 double DlsSolver::step(Pose& pose) {
   const int n = skeleton_.dof_count();
   const int m = constraints_.rows();
-  const std::size_t un = static_cast<std::size_t>(n);
-  const std::size_t um = static_cast<std::size_t>(m);
-  const std::size_t big = static_cast<std::size_t>(std::max(m, n));
-
-  // workspace (allocates only when the sizes grow)
-  error_.resize(um);
-  dp_.resize(um);
-  jacobian_.resize(um * un);
-  system_.resize(big * big);
-  rhs_.resize(big);
-  pivots_.resize(big);
-  dtheta_.assign(un, 0.0);
-  q_before_.resize(un);
-  locked_.assign(un, 0);
-  free_.reserve(un);
+  if (m != ws_rows_ || n != ws_dof_) size_workspace(m, n);
   last_step_ = StepInfo{};
   last_step_.rows = m;
   if (m == 0 || n == 0) return 0.0;
 
-  // errors, and dp scaled so that no constraint asks for more than the per-step cap
+  // errors, and dp scaled down so that no constraint asks for more than the per-step cap
   constraint_errors(skeleton_, pose, constraints_, error_.data());
   const double error2 = squared_error(m);
   const double worst = max_constraint_error(constraints_, error_.data());
@@ -122,35 +219,19 @@ double DlsSolver::step(Pose& pose) {
   for (int i = 0; i < m; ++i) dp_[i] = error_[i] * dp_scale;
   constraint_jacobian(skeleton_, pose, constraints_, com_scratch_, jacobian_.data());
 
-  // solve over the free DOF; lock DOFs that would cross a limit and re-solve for the rest of dp
+  // solve over every DOF; if that crosses a limit, lock those DOF and re-solve for the rest
   const double damping = settings_.damping * damping_scale_;
-  const double* q = pose.q.data();
-  bool solved = true;
-  for (;;) {
-    free_.clear();
-    for (int k = 0; k < n; ++k)
-      if (!locked_[k]) free_.push_back(k);
-    if (free_.empty()) break;
-    last_step_.free_dof = static_cast<int>(free_.size());
-    last_step_.under_determined = m <= last_step_.free_dof;
-    if (!solve_free(m, damping)) {
-      solved = false;
-      break;
+  last_step_.free_dof = n;
+  last_step_.under_determined = m <= n;
+  bool solved = solve_dense(jacobian_.data(), m, n, weights_.data(), inv_weights_.data(),
+                            unit_weights_, damping, dtheta_.data());
+  if (solved && settings_.respect_limits) {
+    bool crosses = false;
+    for (int k : skeleton_.limited_dofs()) {
+      const double wanted = pose.q[k] + dtheta_[k];
+      crosses = crosses || wanted < skeleton_.lower(k) || wanted > skeleton_.upper(k);
     }
-    if (!settings_.respect_limits) break;
-    bool locked_any = false;
-    for (int k : free_) {
-      const double wanted = q[k] + dtheta_[k];
-      const double allowed = std::clamp(wanted, skeleton_.lower(k), skeleton_.upper(k));
-      if (allowed == wanted) continue;
-      locked_[k] = 1;
-      locked_any = true;
-      ++last_step_.locked;
-      dtheta_[k] = allowed - q[k];
-      for (int r = 0; r < m; ++r)
-        dp_[r] -= jacobian_[static_cast<std::size_t>(r) * un + k] * dtheta_[k];
-    }
-    if (!locked_any) break;
+    if (crosses) solved = solve_with_locking(pose.q, damping);
   }
   if (!solved) {
     // singular even with damping: stay put and damp harder next time
@@ -161,14 +242,13 @@ double DlsSolver::step(Pose& pose) {
   // cap the joint step; predict the error reduction of the linearised model for the gain ratio
   double biggest = 0.0;
   for (int k = 0; k < n; ++k) biggest = std::max(biggest, std::abs(dtheta_[k]));
-  const double dtheta_scale =
-      biggest > settings_.max_joint_step ? settings_.max_joint_step / biggest : 1.0;
-  for (int k = 0; k < n; ++k) dtheta_[k] *= dtheta_scale;
+  if (biggest > settings_.max_joint_step) {
+    const double shrink = settings_.max_joint_step / biggest;
+    for (int k = 0; k < n; ++k) dtheta_[k] *= shrink;
+  }
   double predicted = 0.0;  // |e|^2 - |e - J dtheta|^2
   for (int r = 0; r < m; ++r) {
-    const double* jr = jacobian_.data() + static_cast<std::size_t>(r) * un;
-    double jd = 0.0;
-    for (int k = 0; k < n; ++k) jd += jr[k] * dtheta_[k];
+    const double jd = dot(jacobian_.data() + static_cast<std::size_t>(r) * n, dtheta_.data(), n);
     predicted += jd * (2.0 * error_[r] - jd);
   }
 

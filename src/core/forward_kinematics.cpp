@@ -9,6 +9,7 @@
 // The DOF axes are what the Jacobians need (jacobian.cpp).
 #include <algorithm>
 #include <cassert>
+#include <cstdlib>
 
 #include "marionette/pose.hpp"
 
@@ -21,6 +22,19 @@ Pose::Pose(const Skeleton& skeleton)
   clamp_to_limits(skeleton, q);
   forward_kinematics(skeleton, *this);
 }
+
+namespace {
+
+// world.rotation = parent * rotate(e_axis, angle) for an aligned axis (index 0, 1, 2), written out:
+// only two columns change, 12 multiplications instead of a 3x3 product.
+inline void rotate_aligned(const Mat3& parent, int axis, double s, double c, Mat3& out) {
+  const int a = (axis + 1) % 3, b = (axis + 2) % 3;  // the plane turned: e_a -> c e_a + s e_b
+  out[axis] = parent[axis];
+  out[a] = c * parent[a] + s * parent[b];
+  out[b] = c * parent[b] - s * parent[a];
+}
+
+}  // namespace
 
 void forward_kinematics(const Skeleton& skeleton, Pose& pose) {
   const int n = skeleton.joint_count();
@@ -39,9 +53,26 @@ void forward_kinematics(const Skeleton& skeleton, Pose& pose) {
     world.translation = parent.apply(skeleton.offset_in_parent(i));
     switch (skeleton.joint_type(i)) {
       case JointType::kRevolute: {
-        const Vec3 axis = parent.rotation * skeleton.axis(i);
-        pose.dof_axis_world[k] = axis;
-        world.rotation = rotation_about_axis(axis, q[k]) * parent.rotation;
+        double s, c;
+        sin_cos(q[k], s, c);
+        const int aligned = skeleton.aligned_axis(i);
+        if (aligned != 0) {
+          // axis +-e_a: a negative axis turns the other way
+          const int a = std::abs(aligned) - 1;
+          if (aligned < 0) s = -s;
+          rotate_aligned(parent.rotation, a, s, c, world.rotation);
+          pose.dof_axis_world[k] = aligned > 0 ? parent.rotation[a] : -parent.rotation[a];
+        } else {
+          const Vec3 axis = parent.rotation * skeleton.axis(i);
+          pose.dof_axis_world[k] = axis;
+          // rotate(u, angle) = c I + s [u]x + (1 - c) u u^T, in the parent's frame
+          const Vec3& u = skeleton.axis(i);
+          const double t = 1.0 - c;
+          const Mat3 local(c + t * u.x * u.x, t * u.x * u.y + s * u.z, t * u.x * u.z - s * u.y,
+                           t * u.x * u.y - s * u.z, c + t * u.y * u.y, t * u.y * u.z + s * u.x,
+                           t * u.x * u.z + s * u.y, t * u.y * u.z - s * u.x, c + t * u.z * u.z);
+          world.rotation = parent.rotation * local;
+        }
         break;
       }
       case JointType::kPrismatic: {
@@ -53,7 +84,7 @@ void forward_kinematics(const Skeleton& skeleton, Pose& pose) {
       }
       case JointType::kFree:
         for (int a = 0; a < 3; ++a) {
-          const Vec3 axis = parent.rotation[a];  // column a: parent's e_a in world
+          const Vec3& axis = parent.rotation[a];  // column a: parent's e_a in world
           pose.dof_axis_world[k + a] = axis;
           world.translation += q[k + a] * axis;
         }
@@ -75,7 +106,7 @@ void forward_kinematics(const Skeleton& skeleton, Pose& pose) {
 
 bool clamp_to_limits(const Skeleton& skeleton, std::vector<double>& q) {
   bool changed = false;
-  for (int k = 0; k < skeleton.dof_count(); ++k) {
+  for (int k : skeleton.limited_dofs()) {
     const double c = std::clamp(q[k], skeleton.lower(k), skeleton.upper(k));
     if (c != q[k]) q[k] = c, changed = true;
   }
@@ -83,9 +114,8 @@ bool clamp_to_limits(const Skeleton& skeleton, std::vector<double>& q) {
 }
 
 void recentre_rotations(const Skeleton& skeleton, std::vector<double>& q) {
-  for (int i = 0; i < skeleton.joint_count(); ++i) {
+  for (int i : skeleton.rotation_vector_joints()) {
     const JointType t = skeleton.joint_type(i);
-    if (t != JointType::kSpherical && t != JointType::kFree) continue;
     const int k = skeleton.dof_offset(i) + (t == JointType::kFree ? 3 : 0);
     const Vec3 r = recentre_rotation_vector(Vec3(q[k], q[k + 1], q[k + 2]));
     q[k] = r.x, q[k + 1] = r.y, q[k + 2] = r.z;

@@ -308,11 +308,20 @@ Result<Skeleton> Skeleton::create(std::string name, std::vector<JointDesc> joint
     s.axis_.push_back(d.axis);
     s.offset_.push_back(d.parent < 0 ? d.center : d.center - joints[d.parent].center);
     s.dof_offset_.push_back(s.dof_offset_.back() + dofs);
+    signed char aligned = 0;
+    for (int a = 0; a < 3 && dofs == 1; ++a)
+      if (std::abs(d.axis[a]) == 1.0 && d.axis[(a + 1) % 3] == 0.0 && d.axis[(a + 2) % 3] == 0.0)
+        aligned = static_cast<signed char>((a + 1) * (d.axis[a] > 0 ? 1 : -1));
+    s.aligned_axis_.push_back(aligned);
+    if (d.type == JointType::kSpherical || d.type == JointType::kFree)
+      s.rotation_vector_joints_.push_back(i);
     s.given_.push_back(static_cast<char>((d.mass_given ? 1 : 0) | (d.com_given ? 2 : 0)));
     s.total_mass_ += d.link.mass;
     s.link_.push_back(std::move(d.link));
   }
   s.dof_total_ = s.dof_offset_.back();
+  for (int k = 0; k < s.dof_total_; ++k)
+    if (s.has_limits(k)) s.limited_dofs_.push_back(k);
   if (failed_joint) *failed_joint = -1;
 
   // children in CSR form, in joint order

@@ -183,7 +183,9 @@ TEST(Dls, HeavyJointsMoveLess) {
   const int link = s.find_link("link10");
   for (double heavy : {1.0, 100.0}) {
     DlsSolver solver(s);
-    solver.weights()[0] = heavy;
+    std::vector<double> w(10, 1.0);
+    w[0] = heavy;
+    solver.set_weights(w);
     Pose pose(s);
     pose.q.assign(10, 0.1);
     forward_kinematics(s, pose);

@@ -89,5 +89,39 @@ TEST(Math, RpyIsZYX) {
   EXPECT_NEAR(b.z, 1.0, kTolerance);
 }
 
+TEST(Math, FastSinCosMatchesLibm) {
+  // within 2 ulp of libm's (correctly rounded in practice) values across the fast range, and
+  // exactly libm's beyond it
+  std::mt19937 rng(5);
+  const auto ulp_error = [](double got, double want) {
+    const double ulp = std::nextafter(std::abs(want), INFINITY) - std::abs(want);
+    return std::abs(got - want) / std::max(ulp, 1e-300);
+  };
+  double worst = 0.0;
+  for (double range : {1e-6, 0.1, 1.0, kPi, 10.0, 1e3, 1e5}) {
+    std::uniform_real_distribution<double> u(-range, range);
+    for (int i = 0; i < 20000; ++i) {
+      const double x = u(rng);
+      double s, c;
+      sin_cos(x, s, c);
+      // near a zero of sin or cos, the absolute error is what matters
+      worst =
+          std::max(worst, std::min(ulp_error(s, std::sin(x)), std::abs(s - std::sin(x)) / 2.2e-16));
+      worst =
+          std::max(worst, std::min(ulp_error(c, std::cos(x)), std::abs(c - std::cos(x)) / 2.2e-16));
+    }
+  }
+  EXPECT_LE(worst, 2.0);
+  double s, c;
+  sin_cos(3e7, s, c);
+  EXPECT_EQ(s, std::sin(3e7));
+  EXPECT_EQ(c, std::cos(3e7));
+  sin_cos(0.0, s, c);
+  EXPECT_EQ(s, 0.0);
+  EXPECT_EQ(c, 1.0);
+  sin_cos(NAN, s, c);
+  EXPECT_TRUE(std::isnan(s) && std::isnan(c));
+}
+
 }  // namespace
 }  // namespace marionette

@@ -1,0 +1,43 @@
+# marionette_bench: Marionette against Orocos KDL (required) and Pinocchio (when installed by
+# bench/install_pinocchio.sh), timed in one process with Google Benchmark. Built when
+# MARIONETTE_BENCH is on (./dev bench).
+find_package(benchmark REQUIRED)
+find_package(orocos_kdl REQUIRED)
+find_package(Eigen3 REQUIRED NO_MODULE)
+
+# Pinocchio's C++ headers come from the `pin` wheel in a venv under the build folder
+set(MARIONETTE_PINOCCHIO_PREFIX "" CACHE PATH "cmeel.prefix of a venv with the `pin` wheel")
+if(NOT MARIONETTE_PINOCCHIO_PREFIX)
+  file(GLOB _pin_prefix "${CMAKE_BINARY_DIR}/pinocchio-venv/lib/python3*/site-packages/cmeel.prefix")
+  if(_pin_prefix)
+    list(GET _pin_prefix 0 _pin_prefix)
+    set(MARIONETTE_PINOCCHIO_PREFIX "${_pin_prefix}" CACHE PATH "" FORCE)
+  endif()
+endif()
+
+add_executable(marionette_bench
+  bench_chains.cpp
+  bench_main.cpp
+  kdl_peer.cpp
+  ours_peer.cpp
+)
+if(MARIONETTE_PINOCCHIO_PREFIX AND EXISTS "${MARIONETTE_PINOCCHIO_PREFIX}/include/pinocchio")
+  message(STATUS "marionette: benchmarking against Pinocchio from ${MARIONETTE_PINOCCHIO_PREFIX}")
+  target_sources(marionette_bench PRIVATE pinocchio_peer.cpp)
+  target_include_directories(marionette_bench SYSTEM PRIVATE "${MARIONETTE_PINOCCHIO_PREFIX}/include")
+  # header-only use of Pinocchio needs Boost.MPL/Fusion limits raised (PLATFORM.md)
+  target_compile_definitions(marionette_bench PRIVATE BOOST_MPL_LIMIT_LIST_SIZE=30
+    BOOST_MPL_LIMIT_VECTOR_SIZE=30 BOOST_MPL_CFG_NO_PREPROCESSED_HEADERS BOOST_FUSION_INVOKE_MAX_ARITY=12)
+else()
+  message(STATUS "marionette: Pinocchio not found, its benchmark columns are skipped (run bench/install_pinocchio.sh)")
+  target_sources(marionette_bench PRIVATE pinocchio_absent.cpp)
+endif()
+
+target_include_directories(marionette_bench SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS})
+target_link_libraries(marionette_bench PRIVATE marionette_core benchmark::benchmark ${orocos_kdl_LIBRARIES}
+  Eigen3::Eigen marionette_warnings)
+target_compile_definitions(marionette_bench PRIVATE MARIONETTE_MODELS_DIR="${PROJECT_SOURCE_DIR}/models"
+  # Debian's KDL is built for baseline x86-64 (16-byte Eigen alignment); match it (PLATFORM.md)
+  EIGEN_MAX_ALIGN_BYTES=16)
+target_compile_options(marionette_bench PRIVATE -fvisibility=hidden -fvisibility-inlines-hidden)
+set_target_properties(marionette_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
