@@ -32,9 +32,10 @@ struct Constraints {
   int constraint_count() const { return static_cast<int>(pins.size()) + (com.enabled ? 1 : 0); }
 };
 
-// Writes rows() errors (target - current). Needs forward kinematics done for the pose.
-void constraint_errors(const Skeleton& skeleton, const Pose& pose, const Constraints& c,
-                       double* errors);
+// Writes rows() errors (target - current) and returns the largest Euclidean error of a single
+// constraint (as max_constraint_error). Needs forward kinematics done for the pose.
+double constraint_errors(const Skeleton& skeleton, const Pose& pose, const Constraints& c,
+                         double* errors);
 
 // Writes the rows() x N Jacobian (row-major). Needs forward kinematics done for the pose.
 void constraint_jacobian(const Skeleton& skeleton, const Pose& pose, const Constraints& c,

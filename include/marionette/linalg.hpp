@@ -1,5 +1,6 @@
 // Dense linear algebra, our own: a small row-major matrix and LU factorisation with partial
-// pivoting (Doolittle, P A = L U, unit lower L stored below the diagonal of the factor).
+// pivoting (Doolittle, P A = L U). The factor holds the unit-lower L below its diagonal, U above
+// it, and 1 / u_kk on it (so solves multiply rather than divide).
 //
 // Contract: lu_factor returns false when a pivot is at or below kSingularPivotRelative times the
 // largest absolute entry of the input (the matrix is numerically singular); the factor is then not
@@ -53,6 +54,11 @@ bool lu_factor(double* a, int n, int* pivots);
 
 // Solves A x = b in place (b becomes x) using a factor from lu_factor that returned true.
 void lu_solve(const double* lu, int n, const int* pivots, double* b);
+
+// Solves the 3 x 3 row-major system a x = b in place (b becomes x) by LU with partial pivoting,
+// written out for the IK step's one-pin case; `a` is overwritten. Same singularity test and result
+// as lu_factor + lu_solve (up to rounding); false if singular.
+bool lu_solve_3x3(double* a, double* b);
 
 // Convenience wrappers on Matrix; `x` is resized. Returns false if `a` is singular.
 struct LuFactor {

@@ -5,19 +5,24 @@
 
 namespace marionette {
 
-void constraint_errors(const Skeleton& skeleton, const Pose& pose, const Constraints& c,
-                       double* errors) {
+double constraint_errors(const Skeleton& skeleton, const Pose& pose, const Constraints& c,
+                         double* errors) {
+  double worst2 = 0.0;  // the largest squared error
   for (const Pin& pin : c.pins) {
     const Vec3 e = pin.target - point_world(pose, pin.link, pin.p_body);
     *errors++ = e.x;
     *errors++ = e.y;
     *errors++ = e.z;
+    worst2 = std::max(worst2, dot(e, e));
   }
   if (c.com.enabled) {
     const Vec3 com = center_of_mass(skeleton, pose);
-    *errors++ = c.com.x - com.x;
-    *errors++ = c.com.y - com.y;
+    const double ex = c.com.x - com.x, ey = c.com.y - com.y;
+    *errors++ = ex;
+    *errors++ = ey;
+    worst2 = std::max(worst2, ex * ex + ey * ey);
   }
+  return std::sqrt(worst2);
 }
 
 void constraint_jacobian(const Skeleton& skeleton, const Pose& pose, const Constraints& c,

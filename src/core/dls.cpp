@@ -61,6 +61,7 @@ void DlsSolver::size_workspace(int m, int n) {
   const std::size_t big = static_cast<std::size_t>(std::max(m, n));
   error_.resize(um);
   dp_.resize(um);
+  jd_.resize(um);
   jacobian_.resize(um * un);
   scaled_.resize(um * un);
   compact_.resize(um * un);
@@ -84,8 +85,7 @@ double DlsSolver::squared_error(int rows) const {
 
 double DlsSolver::residual(const Pose& pose) {
   error_.resize(static_cast<std::size_t>(constraints_.rows()));
-  constraint_errors(skeleton_, pose, constraints_, error_.data());
-  return max_constraint_error(constraints_, error_.data());
+  return constraint_errors(skeleton_, pose, constraints_, error_.data());
 }
 
 bool DlsSolver::solve_dense(const double* jac, int m, int n, const double* w, const double* inv_w,
@@ -121,12 +121,24 @@ bool DlsSolver::solve_dense(const double* jac, int m, int n, const double* w, co
         for (int c = r; c < m; ++c) a[r * m + c] = a[c * m + r] = dot(jw + r * n, jac + c * n, n);
     }
     for (int r = 0; r < m; ++r) a[r * m + r] += damping, x[r] = dp_[r];
-    if (!lu_factor(a, m, pivots_.data())) return false;
-    lu_solve(a, m, pivots_.data(), x);
-    for (int k = 0; k < n; ++k) {
-      double s = 0.0;
-      for (int r = 0; r < m; ++r) s += jw[r * n + k] * x[r];
-      dtheta[k] = s;
+    if (m == 3) {
+      if (!lu_solve_3x3(a, x)) return false;
+    } else {
+      if (!lu_factor(a, m, pivots_.data())) return false;
+      lu_solve(a, m, pivots_.data(), x);
+    }
+    // J dtheta = J W^-1 J^T y = (A - d I) y = dp - d y: the step's predicted motion, for free
+    for (int r = 0; r < m; ++r) jd_[r] = dp_[r] - damping * x[r];
+    jd_valid_ = true;
+    if (m == 3) {
+      for (int k = 0; k < n; ++k)
+        dtheta[k] = jw[k] * x[0] + jw[n + k] * x[1] + jw[2 * n + k] * x[2];
+    } else {
+      for (int k = 0; k < n; ++k) {
+        double s = 0.0;
+        for (int r = 0; r < m; ++r) s += jw[r * n + k] * x[r];
+        dtheta[k] = s;
+      }
     }
   } else {
     // over-determined: (J^T J + d W) dtheta = J^T dp, accumulated row by row of J
@@ -149,10 +161,12 @@ bool DlsSolver::solve_dense(const double* jac, int m, int n, const double* w, co
     if (!lu_factor(a, n, pivots_.data())) return false;
     lu_solve(a, n, pivots_.data(), x);
     std::copy(x, x + n, dtheta);
+    jd_valid_ = false;
   }
-  for (int k = 0; k < n; ++k)
-    if (!std::isfinite(dtheta[k])) return false;
-  return true;
+  // a NaN or infinity anywhere makes the sum non-finite
+  double sum = 0.0;
+  for (int k = 0; k < n; ++k) sum += dtheta[k];
+  return std::isfinite(sum);
 }
 
 bool DlsSolver::solve_with_locking(const std::vector<double>& q, double damping) {
@@ -209,9 +223,8 @@ double DlsSolver::step(Pose& pose) {
   if (m == 0 || n == 0) return 0.0;
 
   // errors, and dp scaled down so that no constraint asks for more than the per-step cap
-  constraint_errors(skeleton_, pose, constraints_, error_.data());
+  const double worst = constraint_errors(skeleton_, pose, constraints_, error_.data());
   const double error2 = squared_error(m);
-  const double worst = max_constraint_error(constraints_, error_.data());
   const double cap = settings_.max_target_step > 0.0
                          ? settings_.max_target_step
                          : kAutoTargetStepFraction * skeleton_.characteristic_length();
@@ -231,7 +244,10 @@ double DlsSolver::step(Pose& pose) {
       const double wanted = pose.q[k] + dtheta_[k];
       crosses = crosses || wanted < skeleton_.lower(k) || wanted > skeleton_.upper(k);
     }
-    if (crosses) solved = solve_with_locking(pose.q, damping);
+    if (crosses) {
+      solved = solve_with_locking(pose.q, damping);
+      jd_valid_ = false;  // locked DOF moved by other amounts than the solve's
+    }
   }
   if (!solved) {
     // singular even with damping: stay put and damp harder next time
@@ -242,23 +258,26 @@ double DlsSolver::step(Pose& pose) {
   // cap the joint step; predict the error reduction of the linearised model for the gain ratio
   double biggest = 0.0;
   for (int k = 0; k < n; ++k) biggest = std::max(biggest, std::abs(dtheta_[k]));
-  if (biggest > settings_.max_joint_step) {
-    const double shrink = settings_.max_joint_step / biggest;
-    for (int k = 0; k < n; ++k) dtheta_[k] *= shrink;
-  }
+  const double shrink =
+      biggest > settings_.max_joint_step ? settings_.max_joint_step / biggest : 1.0;
   double predicted = 0.0;  // |e|^2 - |e - J dtheta|^2
   for (int r = 0; r < m; ++r) {
-    const double jd = dot(jacobian_.data() + static_cast<std::size_t>(r) * n, dtheta_.data(), n);
+    const double jd = shrink * (jd_valid_ ? jd_[r]
+                                          : dot(jacobian_.data() + static_cast<std::size_t>(r) * n,
+                                                dtheta_.data(), n));
     predicted += jd * (2.0 * error_[r] - jd);
   }
 
   // apply the step and redo forward kinematics
-  std::copy(pose.q.begin(), pose.q.end(), q_before_.begin());
-  for (int k = 0; k < n; ++k) pose.q[k] += dtheta_[k];
+  double* q = pose.q.data();
+  for (int k = 0; k < n; ++k) {
+    q_before_[k] = q[k];
+    q[k] += shrink * dtheta_[k];
+  }
   if (settings_.respect_limits) clamp_to_limits(skeleton_, pose.q);
   recentre_rotations(skeleton_, pose.q);
   forward_kinematics(skeleton_, pose);
-  constraint_errors(skeleton_, pose, constraints_, error_.data());
+  const double reached = constraint_errors(skeleton_, pose, constraints_, error_.data());
   const double actual = error2 - squared_error(m);
 
   // guard: never accept a step that does not reduce the error
@@ -275,10 +294,8 @@ double DlsSolver::step(Pose& pose) {
     damping_growth_ = kInitialDampingGrowth;
   }
   last_step_.accepted = true;
-  for (int k = 0; k < n; ++k)
-    last_step_.max_joint_step =
-        std::max(last_step_.max_joint_step, std::abs(pose.q[k] - q_before_[k]));
-  return max_constraint_error(constraints_, error_.data());
+  last_step_.max_joint_step = shrink * biggest;
+  return reached;
 }
 
 void DlsSolver::reject_step() {

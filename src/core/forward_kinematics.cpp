@@ -9,7 +9,6 @@
 // The DOF axes are what the Jacobians need (jacobian.cpp).
 #include <algorithm>
 #include <cassert>
-#include <cstdlib>
 
 #include "marionette/pose.hpp"
 
@@ -25,13 +24,22 @@ Pose::Pose(const Skeleton& skeleton)
 
 namespace {
 
-// world.rotation = parent * rotate(e_axis, angle) for an aligned axis (index 0, 1, 2), written out:
-// only two columns change, 12 multiplications instead of a 3x3 product.
-inline void rotate_aligned(const Mat3& parent, int axis, double s, double c, Mat3& out) {
-  const int a = (axis + 1) % 3, b = (axis + 2) % 3;  // the plane turned: e_a -> c e_a + s e_b
-  out[axis] = parent[axis];
+// world.rotation = parent * rotate(e_kAxis, angle), written out: one column stays, two change, 12
+// multiplications instead of a 3x3 product. The plane turned is (e_a, e_b): e_a -> c e_a + s e_b.
+template <int kAxis>
+inline void rotate_aligned(const Mat3& parent, double s, double c, Mat3& out) {
+  constexpr int a = (kAxis + 1) % 3, b = (kAxis + 2) % 3;
+  out[kAxis] = parent[kAxis];
   out[a] = c * parent[a] + s * parent[b];
   out[b] = c * parent[b] - s * parent[a];
+}
+
+// rotate(u, angle) = c I + s [u]x + (1 - c) u u^T for a unit axis u, column-major
+inline Mat3 rotation_matrix(const Vec3& u, double s, double c) {
+  const double t = 1.0 - c;
+  return Mat3(c + t * u.x * u.x, t * u.x * u.y + s * u.z, t * u.x * u.z - s * u.y,   // column 0
+              t * u.x * u.y - s * u.z, c + t * u.y * u.y, t * u.y * u.z + s * u.x,   // column 1
+              t * u.x * u.z + s * u.y, t * u.y * u.z - s * u.x, c + t * u.z * u.z);  // column 2
 }
 
 }  // namespace
@@ -42,13 +50,15 @@ void forward_kinematics(const Skeleton& skeleton, Pose& pose) {
   pose.world_from_body.resize(static_cast<std::size_t>(n));
   pose.dof_axis_world.resize(static_cast<std::size_t>(skeleton.dof_count()));
   const double* q = pose.q.data();
+  Rigid* world_from_body = pose.world_from_body.data();
+  Vec3* axis_world = pose.dof_axis_world.data();
   const Rigid identity;
 
   for (int i = 0; i < n; ++i) {
     const int p = skeleton.parent(i);
-    const Rigid& parent = p < 0 ? identity : pose.world_from_body[p];
+    const Rigid& parent = p < 0 ? identity : world_from_body[p];
     const int k = skeleton.dof_offset(i);
-    Rigid& world = pose.world_from_body[i];
+    Rigid& world = world_from_body[i];
     // joint origin in the world, and its rotation before the joint's own motion
     world.translation = parent.apply(skeleton.offset_in_parent(i));
     switch (skeleton.joint_type(i)) {
@@ -56,28 +66,26 @@ void forward_kinematics(const Skeleton& skeleton, Pose& pose) {
         double s, c;
         sin_cos(q[k], s, c);
         const int aligned = skeleton.aligned_axis(i);
-        if (aligned != 0) {
-          // axis +-e_a: a negative axis turns the other way
-          const int a = std::abs(aligned) - 1;
-          if (aligned < 0) s = -s;
-          rotate_aligned(parent.rotation, a, s, c, world.rotation);
-          pose.dof_axis_world[k] = aligned > 0 ? parent.rotation[a] : -parent.rotation[a];
-        } else {
-          const Vec3 axis = parent.rotation * skeleton.axis(i);
-          pose.dof_axis_world[k] = axis;
-          // rotate(u, angle) = c I + s [u]x + (1 - c) u u^T, in the parent's frame
-          const Vec3& u = skeleton.axis(i);
-          const double t = 1.0 - c;
-          const Mat3 local(c + t * u.x * u.x, t * u.x * u.y + s * u.z, t * u.x * u.z - s * u.y,
-                           t * u.x * u.y - s * u.z, c + t * u.y * u.y, t * u.y * u.z + s * u.x,
-                           t * u.x * u.z + s * u.y, t * u.y * u.z - s * u.x, c + t * u.z * u.z);
-          world.rotation = parent.rotation * local;
+        if (aligned == 0) {
+          world.rotation = parent.rotation * rotation_matrix(skeleton.axis(i), s, c);
+          axis_world[k] = parent.rotation * skeleton.axis(i);
+          break;
         }
+        // axis +-e_a: a negative one turns the other way; its world axis is +-column a
+        const int a = aligned > 0 ? aligned - 1 : -aligned - 1;
+        if (aligned < 0) s = -s;
+        if (a == 0)
+          rotate_aligned<0>(parent.rotation, s, c, world.rotation);
+        else if (a == 1)
+          rotate_aligned<1>(parent.rotation, s, c, world.rotation);
+        else
+          rotate_aligned<2>(parent.rotation, s, c, world.rotation);
+        axis_world[k] = aligned > 0 ? parent.rotation[a] : -parent.rotation[a];
         break;
       }
       case JointType::kPrismatic: {
         const Vec3 axis = parent.rotation * skeleton.axis(i);
-        pose.dof_axis_world[k] = axis;
+        axis_world[k] = axis;
         world.translation += q[k] * axis;
         world.rotation = parent.rotation;
         break;
@@ -85,7 +93,7 @@ void forward_kinematics(const Skeleton& skeleton, Pose& pose) {
       case JointType::kFree:
         for (int a = 0; a < 3; ++a) {
           const Vec3& axis = parent.rotation[a];  // column a: parent's e_a in world
-          pose.dof_axis_world[k + a] = axis;
+          axis_world[k + a] = axis;
           world.translation += q[k + a] * axis;
         }
         [[fallthrough]];
@@ -93,7 +101,7 @@ void forward_kinematics(const Skeleton& skeleton, Pose& pose) {
         const int kr = skeleton.joint_type(i) == JointType::kFree ? k + 3 : k;
         const Vec3 r(q[kr], q[kr + 1], q[kr + 2]);
         const Mat3 axes = parent.rotation * so3_left_jacobian(r);
-        for (int a = 0; a < 3; ++a) pose.dof_axis_world[kr + a] = axes[a];
+        for (int a = 0; a < 3; ++a) axis_world[kr + a] = axes[a];
         world.rotation = parent.rotation * exp_so3(r);
         break;
       }

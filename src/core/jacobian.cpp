@@ -9,17 +9,23 @@ void point_jacobian(const Skeleton& skeleton, const Pose& pose, int link, const 
                     double* out) {
   const int n = skeleton.dof_count();
   std::fill(out, out + 3 * n, 0.0);
-  const Vec3 p = pose.world_from_body[link].apply(p_body);
+  // raw arrays, so the loop below reloads nothing after its stores
+  const int* parent = skeleton.parents().data();
+  const Rigid* world = pose.world_from_body.data();
+  const Vec3* axis = pose.dof_axis_world.data();
+  double* row_x = out;
+  double* row_y = out + n;
+  double* row_z = out + 2 * n;
+  const Vec3 p = world[link].apply(p_body);
   // walk the ancestors of the link, tip to root
-  for (int j = link; j >= 0; j = skeleton.parent(j)) {
-    const Vec3& origin = pose.world_from_body[j].translation;
+  for (int j = link; j >= 0; j = parent[j]) {
+    const Vec3 lever = p - world[j].translation;
     const int end = skeleton.dof_offset(j) + skeleton.dof_count(j);
     for (int k = skeleton.dof_offset(j); k < end; ++k) {
-      const Vec3& a = pose.dof_axis_world[k];
-      const Vec3 col = skeleton.dof_is_rotation(k) ? cross(a, p - origin) : a;
-      out[k] = col.x;
-      out[n + k] = col.y;
-      out[2 * n + k] = col.z;
+      const Vec3 col = skeleton.dof_is_rotation(k) ? cross(axis[k], lever) : axis[k];
+      row_x[k] = col.x;
+      row_y[k] = col.y;
+      row_z[k] = col.z;
     }
   }
 }

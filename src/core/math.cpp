@@ -9,54 +9,7 @@ namespace {
 // lose all precision as 1 - cos(theta) underflows relative to theta^2.
 constexpr double kSmallAngle = 1e-4;
 
-// fdlibm's __kernel_sin / __kernel_cos coefficients on [-pi/4, pi/4] (FreeBSD msun k_sin.c,
-// k_cos.c: "Copyright (C) 1993 by Sun Microsystems, Inc. Permission to use, copy, modify, and
-// distribute this software is freely granted, provided that this notice is preserved.")
-constexpr double kS1 = -1.66666666666666324348e-01, kS2 = 8.33333333332248946124e-03,
-                 kS3 = -1.98412698298579493134e-04, kS4 = 2.75573137070700676789e-06,
-                 kS5 = -2.50507602534068634195e-08, kS6 = 1.58969099521155010221e-10;
-constexpr double kC1 = 4.16666666666666019037e-02, kC2 = -1.38888888888741095749e-03,
-                 kC3 = 2.48015872894767294178e-05, kC4 = -2.75573143513906633035e-07,
-                 kC5 = 2.08757232129817482790e-09, kC6 = -1.13596475577881948265e-11;
-// pi/2 split in three parts for Cody-Waite reduction (fdlibm e_rem_pio2.c): n * kPio2Hi is exact
-// for |n| < 2^20, which kFastSinCosRange keeps.
-constexpr double kTwoOverPi = 6.36619772367581382433e-01;
-constexpr double kPio2Hi = 1.57079632673412561417e+00, kPio2Mid = 6.07710050630396597660e-11,
-                 kPio2Lo = 2.02226624871116645580e-21;
-
 }  // namespace
-
-void sin_cos(double x, double& s, double& c) {
-  if (!(std::abs(x) <= kFastSinCosRange)) {
-    s = std::sin(x);
-    c = std::cos(x);
-    return;
-  }
-  // x = n pi/2 + r, |r| <= pi/4
-  const double n = std::nearbyint(x * kTwoOverPi);
-  const double r = ((x - n * kPio2Hi) - n * kPio2Mid) - n * kPio2Lo;
-  const double z = r * r;
-  const double sr = r + r * z * (kS1 + z * (kS2 + z * (kS3 + z * (kS4 + z * (kS5 + z * kS6)))));
-  const double hz = 0.5 * z;
-  const double w = 1.0 - hz;
-  const double cr = w + (((1.0 - w) - hz) +
-                         z * z * (kC1 + z * (kC2 + z * (kC3 + z * (kC4 + z * (kC5 + z * kC6))))));
-  // the quadrant picks the signs and swaps
-  switch (static_cast<long>(n) & 3) {
-    case 0:
-      s = sr, c = cr;
-      break;
-    case 1:
-      s = cr, c = -sr;
-      break;
-    case 2:
-      s = -sr, c = -cr;
-      break;
-    default:
-      s = -cr, c = sr;
-      break;
-  }
-}
 
 Mat3 skew(const Vec3& v) {
   // column-major: columns are skew(v) * e_x, e_y, e_z
