@@ -1,7 +1,14 @@
-// IK constraints: position pins on body points, and optionally the centre of mass's xy.
+// IK constraints: position pins on body points, orientation pins on links, and optionally the
+// centre of mass's xy.
 //
-// Rows, in order: 3 per pin (x, y, z of target - current), then 2 for the COM (x, y) when enabled.
-// The error of a constraint is target minus current; its Jacobian row block is d(current)/dq.
+// Rows, in order: 3 per pin (x, y, z of target - current), 3 per orientation pin, then 2 for the
+// COM (x, y) when enabled. The error of a constraint is target minus current; its Jacobian row
+// block is d(current)/dq.
+//
+// An orientation pin's error is the rotation vector log(R_target R^T) (world frame, radians) times
+// its `length` (metres): the displacement that rotation gives a point `length` from the link's
+// origin. That puts its rows in the same units as the position rows, so one damping and one
+// tolerance serve both; its Jacobian rows are length * the angular Jacobian.
 #pragma once
 
 #include <vector>
@@ -17,6 +24,13 @@ struct Pin {
   Vec3 target{0.0};
 };
 
+// Holds the world orientation of `link` at `target` (world_from_body rotation).
+struct OrientationPin {
+  int link = 0;
+  Mat3 target{1.0};
+  double length = 0.0;  // metres per radian; 0 = 0.1 * skeleton.characteristic_length()
+};
+
 // Holds the whole-body centre of mass's floor projection (x, y) at (x, y).
 struct ComConstraint {
   bool enabled = false;
@@ -26,11 +40,19 @@ struct ComConstraint {
 
 struct Constraints {
   std::vector<Pin> pins;
+  std::vector<OrientationPin> orientations;
   ComConstraint com;
 
-  int rows() const { return 3 * static_cast<int>(pins.size()) + (com.enabled ? 2 : 0); }
-  int constraint_count() const { return static_cast<int>(pins.size()) + (com.enabled ? 1 : 0); }
+  int rows() const {
+    return 3 * static_cast<int>(pins.size() + orientations.size()) + (com.enabled ? 2 : 0);
+  }
+  int constraint_count() const {
+    return static_cast<int>(pins.size() + orientations.size()) + (com.enabled ? 1 : 0);
+  }
 };
+
+// The length an orientation pin's rows are scaled by (its own, or the skeleton's default).
+double orientation_length(const Skeleton& skeleton, const OrientationPin& pin);
 
 // Writes rows() errors (target - current) and returns the largest Euclidean error of a single
 // constraint (as max_constraint_error). Needs forward kinematics done for the pose.

@@ -12,10 +12,22 @@
 // step; dtheta is scaled so no DOF moves more than max_joint_step; DOFs that would cross a limit
 // are clamped to it and locked, and the rest re-solved for what remains of dp. A step that does not
 // reduce the squared error is undone and the damping raised (Levenberg-Marquardt, with Nielsen's
-// gain-ratio update); accepted steps bring it back toward d. So the error never grows, an
-// unreachable target settles at the closest reachable pose, and q never becomes NaN.
+// gain-ratio update); accepted steps bring it back toward d. So the error never grows (once it is
+// above the tolerance), an unreachable target settles at the closest reachable pose, and q never
+// becomes NaN.
+//
+// Rest pull (KDL's pinv_nso idea, damped): with rest_pull = g > 0 each under-determined step adds
+//   dtheta_null = z - W^-1 J^T (J W^-1 J^T + e I)^-1 J z,   z = g (q_rest - q),
+// z projected into the null space of the constraint rows (e tiny, so the projection is exact where
+// J has rank and a contraction everywhere), so redundant DOF drift back toward the rest pose
+// without moving the pins.
+//
+// Restarts (TRAC-IK's idea): when solve() stalls short of the tolerance it starts again from a
+// random pose within the joint limits, until it converges or the time budget is spent, and keeps
+// the best pose found.
 #pragma once
 
+#include <cstdint>
 #include <vector>
 
 #include "marionette/constraints.hpp"
@@ -26,10 +38,13 @@ struct DlsSettings {
   double damping = 1e-3;         // delta, length^2
   double max_target_step = 0.0;  // metres per step; 0 = 0.1 * skeleton.characteristic_length()
   double max_joint_step = 0.25;  // radians (or metres for prismatic DOF) per step, per DOF
-  int max_iterations = 1000;     // solve() only
+  int max_iterations = 1000;     // solve(): steps over all attempts
   double tolerance = 1e-9;       // metres: solve() stops when every constraint is this close
   bool respect_limits = true;
   bool adaptive_damping = true;  // the error-never-grows guard described above
+  double rest_pull = 0.0;        // g: fraction of (q_rest - q) pulled per step; 0 = off
+  bool restarts = true;          // solve(): random restarts when stalled
+  double budget_ms = 5.0;        // solve(): time budget for restarts, milliseconds
 };
 
 // What the last step() did, for tests and the window's panel.
@@ -44,8 +59,9 @@ struct StepInfo {
 
 struct SolveResult {
   bool converged = false;
-  int iterations = 0;
+  int iterations = 0;     // steps, over all attempts
   double residual = 0.0;  // largest constraint error, metres
+  int attempts = 1;       // 1 + the number of random restarts
 };
 
 class DlsSolver {
@@ -61,6 +77,10 @@ class DlsSolver {
   const std::vector<double>& weights() const { return weights_; }
   void set_weights(std::vector<double> weights);
 
+  // The pose the rest pull draws redundant DOF toward (default: q = 0 clamped into the limits).
+  const std::vector<double>& rest_pose() const { return rest_; }
+  void set_rest_pose(std::vector<double> q);
+
   // One incremental update toward the targets. Expects forward kinematics current for pose.q (as
   // after Pose's constructor, forward_kinematics or a previous step) and leaves it current.
   // Returns the largest constraint error after the step. Allocates nothing once warmed up for a
@@ -68,7 +88,8 @@ class DlsSolver {
   double step(Pose& pose);
 
   // Steps until the residual is within tolerance (converged), the iteration cap is reached, or
-  // the joints stop moving (settled: converged = false). Same expectations as step().
+  // the joints stop moving (settled: converged = false); then, with restarts on, tries random
+  // seeds within the time budget. Leaves the best pose found. Same expectations as step().
   SolveResult solve(Pose& pose);
 
   // The largest constraint error for the pose as it is (forward kinematics current).
@@ -82,8 +103,13 @@ class DlsSolver {
   void size_workspace(int rows, int dof);
   // dtheta for the damped system of the m x n Jacobian `jac` (row-major), weights w and 1 / w
   // (unit: all weights 1), right-hand side dp_; false if singular or not finite.
+  // With `pull` (n entries, nullable) the null-space pull of that vector is added.
   bool solve_dense(const double* jac, int m, int n, const double* w, const double* inv_w, bool unit,
-                   double damping, double* dtheta);
+                   double damping, const double* pull, double* dtheta);
+  // One run of the step loop (no restarts), at most max_iterations steps.
+  SolveResult solve_once(Pose& pose, int max_iterations);
+  // A random pose within the joint limits (unlimited angles in [-pi, pi], free translations kept).
+  void randomize(std::vector<double>& q);
   // Locks the DOF that dtheta_ would take past a limit and re-solves for the others until none
   // would; false if a re-solve fails.
   bool solve_with_locking(const std::vector<double>& q, double damping);
@@ -94,7 +120,7 @@ class DlsSolver {
   const Skeleton& skeleton_;
   DlsSettings settings_;
   Constraints constraints_;
-  std::vector<double> weights_, inv_weights_;
+  std::vector<double> weights_, inv_weights_, rest_;
   bool unit_weights_ = true;
   double damping_scale_ = 1.0;
   double damping_growth_ = 2.0;
@@ -104,7 +130,9 @@ class DlsSolver {
   int ws_rows_ = -1, ws_dof_ = -1;
   std::vector<double> error_, dp_, jd_, jacobian_, scaled_, system_, rhs_, dtheta_, q_before_;
   bool jd_valid_ = false;  // jd_ holds J dtheta (the under-determined solve gives it exactly)
-  std::vector<double> compact_, compact_w_, compact_inv_w_, compact_dtheta_;
+  std::vector<double> compact_, compact_w_, compact_inv_w_, compact_dtheta_, compact_pull_;
+  std::vector<double> gram_, null_rhs_, pull_;
+  std::uint32_t rng_state_ = 0x9E3779B9u;  // restarts' random seeds: deterministic per solver
   std::vector<int> pivots_, free_;
   std::vector<char> locked_;
   ComScratch com_scratch_;

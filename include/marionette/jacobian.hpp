@@ -25,6 +25,10 @@ void point_jacobian(const Skeleton& skeleton, const Pose& pose, int link, const 
                     double* out);
 Matrix point_jacobian(const Skeleton& skeleton, const Pose& pose, int link, const Vec3& p_body);
 
+// Writes the 3 x N angular Jacobian of `link` (d omega / dq, world frame) into out: column k is
+// a_k for a rotational DOF of an ancestor joint, 0 for translational and unrelated DOF.
+void angular_jacobian(const Skeleton& skeleton, const Pose& pose, int link, double* out);
+
 // Scratch for com_jacobian: subtree mass moments, sized on first use.
 struct ComScratch {
   std::vector<Vec3> moment;    // S_j

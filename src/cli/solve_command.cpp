@@ -42,12 +42,24 @@ int run(const ParsedArgs& args, std::ostream& out, std::ostream& err) {
     if (!pin) return bad(err, pin.error());
     solver.constraints().pins.push_back(*pin);
   }
+  for (const std::string& text : args.all("orient")) {
+    // LINK=rx,ry,rz: the link's world orientation as a rotation vector (radians)
+    const std::size_t eq = text.find('=');
+    const int link = eq == std::string::npos ? -1 : s.find_link(text.substr(0, eq));
+    if (eq == std::string::npos)
+      return bad(err, "--orient: expected LINK=rx,ry,rz, got '" + text + "'");
+    if (link < 0) return bad(err, "--orient: unknown link '" + text.substr(0, eq) + "'");
+    auto r = parse_exact_list(text.substr(eq + 1), 3, "--orient", "a rotation vector rx,ry,rz");
+    if (!r) return bad(err, r.error());
+    solver.constraints().orientations.push_back({link, exp_so3({(*r)[0], (*r)[1], (*r)[2]}), 0.0});
+  }
   if (const auto com = args.get("com-xy")) {
     auto xy = parse_exact_list(*com, 2, "--com-xy", "x,y");
     if (!xy) return bad(err, xy.error());
     solver.constraints().com = {true, (*xy)[0], (*xy)[1]};
   }
-  if (solver.constraints().rows() == 0) return bad(err, "nothing to solve: give --pin or --com-xy");
+  if (solver.constraints().rows() == 0)
+    return bad(err, "nothing to solve: give --pin, --orient or --com-xy");
 
   Result<double> damping = positive_option(args, "damping", settings.damping);
   if (!damping) return bad(err, damping.error());
@@ -55,6 +67,19 @@ int run(const ParsedArgs& args, std::ostream& out, std::ostream& err) {
   Result<double> tol = positive_option(args, "tol", settings.tolerance);
   if (!tol) return bad(err, tol.error());
   settings.tolerance = *tol;
+  if (const auto g = args.get("rest-pull")) {
+    const auto v = parse_number(*g);
+    if (!v || *v < 0.0 || *v > 1.0)
+      return bad(err, "--rest-pull: expected a number in [0, 1], got '" + *g + "'");
+    settings.rest_pull = *v;
+  }
+  if (const auto b = args.get("budget-ms")) {
+    const auto v = parse_number(*b);
+    if (!v || *v < 0.0)
+      return bad(err, "--budget-ms: expected milliseconds >= 0, got '" + *b + "'");
+    settings.budget_ms = *v;
+    settings.restarts = *v > 0.0;
+  }
   if (const auto it = args.get("iterations")) {
     const auto v = parse_count(*it);
     if (!v || *v == 0)
@@ -88,6 +113,7 @@ int run(const ParsedArgs& args, std::ostream& out, std::ostream& err) {
     j.begin_object().key("q").numbers(pose.q);
     j.key("converged").value(result.converged).key("iterations").value(result.iterations);
     j.key("residual").value(result.residual).key("time_us").value(time_us);
+    j.key("attempts").value(result.attempts);
     j.key("pins").begin_array();
     for (const Pin& pin : solver.constraints().pins) {
       const Vec3 reached = point_world(pose, pin.link, pin.p_body);
@@ -106,9 +132,10 @@ int run(const ParsedArgs& args, std::ostream& out, std::ostream& err) {
     out << j.str() << '\n';
   } else {
     char line[160];
-    std::snprintf(line, sizeof line, "%s after %d iterations, residual %.3g m, %.1f us\n",
+    std::snprintf(line, sizeof line,
+                  "%s after %d iterations (%d attempt%s), residual %.3g m, %.1f us\n",
                   result.converged ? "converged" : "did not converge", result.iterations,
-                  result.residual, time_us);
+                  result.attempts, result.attempts == 1 ? "" : "s", result.residual, time_us);
     out << line << "q:";
     for (std::size_t k = 0; k < n; ++k) out << (k ? "," : " ") << format_number(pose.q[k]);
     out << '\n';
@@ -129,7 +156,11 @@ Command solve_command() {
       "converged (the output says which); 2 for bad input.",
       {{"model", "FILE", "model file (.model), or the name of a bundled model (arm2)", false, true},
        {"pin", "LINK:lx,ly,lz=wx,wy,wz", "pin a body point to a world target", true},
+       {"orient", "LINK=rx,ry,rz", "also hold LINK's world orientation (a rotation vector)", true},
        {"com-xy", "x,y", "also hold the centre of mass's floor projection at x,y"},
+       {"rest-pull", "G",
+        "pull redundant DOF toward the rest pose, G in [0, 1] per step (default 0)"},
+       {"budget-ms", "MS", "time for random restarts when the solve stalls (default 5; 0 = none)"},
        {"damping", "D", "damping delta (default: the model's recommendation)"},
        {"weights", "w1,w2,...", "joint weights, one per DOF (heavier moves less; default 1)"},
        {"q0", "a,b,...", "starting joint values, one per DOF (default: rest pose)"},

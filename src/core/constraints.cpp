@@ -5,11 +5,31 @@
 
 namespace marionette {
 
+namespace {
+
+// Default orientation-row length as a fraction of the character's size.
+constexpr double kOrientationLengthFraction = 0.1;
+
+}  // namespace
+
+double orientation_length(const Skeleton& skeleton, const OrientationPin& pin) {
+  return pin.length > 0.0 ? pin.length
+                          : kOrientationLengthFraction * skeleton.characteristic_length();
+}
+
 double constraint_errors(const Skeleton& skeleton, const Pose& pose, const Constraints& c,
                          double* errors) {
   double worst2 = 0.0;  // the largest squared error
   for (const Pin& pin : c.pins) {
     const Vec3 e = pin.target - point_world(pose, pin.link, pin.p_body);
+    *errors++ = e.x;
+    *errors++ = e.y;
+    *errors++ = e.z;
+    worst2 = std::max(worst2, dot(e, e));
+  }
+  for (const OrientationPin& o : c.orientations) {
+    const Mat3& r = pose.world_from_body[o.link].rotation;
+    const Vec3 e = orientation_length(skeleton, o) * log_so3(o.target * glm::transpose(r));
     *errors++ = e.x;
     *errors++ = e.y;
     *errors++ = e.z;
@@ -32,6 +52,12 @@ void constraint_jacobian(const Skeleton& skeleton, const Pose& pose, const Const
     point_jacobian(skeleton, pose, pin.link, pin.p_body, jacobian);
     jacobian += 3 * n;
   }
+  for (const OrientationPin& o : c.orientations) {
+    angular_jacobian(skeleton, pose, o.link, jacobian);
+    const double length = orientation_length(skeleton, o);
+    for (int i = 0; i < 3 * n; ++i) jacobian[i] *= length;
+    jacobian += 3 * n;
+  }
   if (c.com.enabled) {
     // the COM Jacobian's x and y rows; its z row goes to scratch space past them
     scratch.rows_z.resize(static_cast<std::size_t>(3 * n));
@@ -42,7 +68,7 @@ void constraint_jacobian(const Skeleton& skeleton, const Pose& pose, const Const
 
 double max_constraint_error(const Constraints& c, const double* errors) {
   double worst = 0.0;
-  for (std::size_t i = 0; i < c.pins.size(); ++i, errors += 3)
+  for (std::size_t i = 0; i < c.pins.size() + c.orientations.size(); ++i, errors += 3)
     worst = std::max(
         worst, std::sqrt(errors[0] * errors[0] + errors[1] * errors[1] + errors[2] * errors[2]));
   if (c.com.enabled) worst = std::max(worst, std::hypot(errors[0], errors[1]));

@@ -7,6 +7,7 @@
 #include "marionette/dls.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 
 namespace marionette {
@@ -25,6 +26,9 @@ constexpr double kMaxDampingScale = 1e12;
 // or metres) mean it has settled.
 constexpr int kSettledSteps = 10;
 constexpr double kSettledJointStep = 1e-12;
+// Rest pull: the null-space projector uses J W^-1 J^T + e I with e this fraction of its largest
+// diagonal entry: exact to ~1e-9 where J has rank, and never amplifying where it has not.
+constexpr double kNullSpaceRegularization = 1e-9;
 
 // a . b over n entries; four partial sums let the additions overlap
 inline double dot(const double* a, const double* b, int n) {
@@ -44,6 +48,13 @@ inline double dot(const double* a, const double* b, int n) {
 
 DlsSolver::DlsSolver(const Skeleton& skeleton) : skeleton_(skeleton) {
   set_weights(std::vector<double>(skeleton.weights().begin(), skeleton.weights().end()));
+  std::vector<double> rest(static_cast<std::size_t>(skeleton.dof_count()), 0.0);
+  clamp_to_limits(skeleton, rest);
+  set_rest_pose(std::move(rest));
+}
+
+void DlsSolver::set_rest_pose(std::vector<double> q) {
+  rest_ = std::move(q);
 }
 
 void DlsSolver::set_weights(std::vector<double> weights) {
@@ -73,6 +84,10 @@ void DlsSolver::size_workspace(int m, int n) {
   compact_w_.resize(un);
   compact_inv_w_.resize(un);
   compact_dtheta_.resize(un);
+  compact_pull_.resize(un);
+  gram_.resize(um * um);
+  null_rhs_.resize(um);
+  pull_.resize(un);
   locked_.resize(un);
   free_.reserve(un);
   ws_rows_ = m;
@@ -89,7 +104,7 @@ double DlsSolver::residual(const Pose& pose) {
 }
 
 bool DlsSolver::solve_dense(const double* jac, int m, int n, const double* w, const double* inv_w,
-                            bool unit, double damping, double* dtheta) {
+                            bool unit, double damping, const double* pull, double* dtheta) {
   double* a = system_.data();
   double* x = rhs_.data();
   if (m <= n) {
@@ -120,6 +135,7 @@ bool DlsSolver::solve_dense(const double* jac, int m, int n, const double* w, co
       for (int r = 0; r < m; ++r)
         for (int c = r; c < m; ++c) a[r * m + c] = a[c * m + r] = dot(jw + r * n, jac + c * n, n);
     }
+    if (pull) std::copy(a, a + m * m, gram_.begin());  // J W^-1 J^T, before damping
     for (int r = 0; r < m; ++r) a[r * m + r] += damping, x[r] = dp_[r];
     if (m == 3) {
       if (!lu_solve_3x3(a, x)) return false;
@@ -139,6 +155,24 @@ bool DlsSolver::solve_dense(const double* jac, int m, int n, const double* w, co
         for (int r = 0; r < m; ++r) s += jw[r * n + k] * x[r];
         dtheta[k] = s;
       }
+    }
+    if (pull) {
+      // null-space pull: dtheta += z - W^-1 J^T (J W^-1 J^T + e I)^-1 J z
+      double* g = gram_.data();
+      double biggest = 0.0;
+      for (int r = 0; r < m; ++r) biggest = std::max(biggest, g[r * m + r]);
+      const double e = kNullSpaceRegularization * biggest;
+      std::vector<double>& jz = null_rhs_;  // J z, then y
+      for (int r = 0; r < m; ++r) g[r * m + r] += e, jz[r] = dot(jac + r * n, pull, n);
+      if (!lu_factor(g, m, pivots_.data())) return false;
+      lu_solve(g, m, pivots_.data(), jz.data());
+      for (int k = 0; k < n; ++k) {
+        double s = 0.0;
+        for (int r = 0; r < m; ++r) s += jw[r * n + k] * jz[r];
+        dtheta[k] += pull[k] - s;
+      }
+      // J dtheta_null = J z - J W^-1 J^T y = e y
+      for (int r = 0; r < m; ++r) jd_[r] += e * jz[r];
     }
   } else {
     // over-determined: (J^T J + d W) dtheta = J^T dp, accumulated row by row of J
@@ -205,10 +239,12 @@ bool DlsSolver::solve_with_locking(const std::vector<double>& q, double damping)
         compact_[r * nf + f] = jacobian_[static_cast<std::size_t>(r * n + k)];
       compact_w_[f] = weights_[k];
       compact_inv_w_[f] = inv_weights_[k];
+      compact_pull_[f] = pull_[k];
       unit = unit && weights_[k] == 1.0;
     }
+    const bool pull = settings_.rest_pull > 0.0;
     if (!solve_dense(compact_.data(), m, nf, compact_w_.data(), compact_inv_w_.data(), unit,
-                     damping, compact_dtheta_.data()))
+                     damping, pull ? compact_pull_.data() : nullptr, compact_dtheta_.data()))
       return false;
     for (int f = 0; f < nf; ++f) dtheta_[free_[f]] = compact_dtheta_[f];
   }
@@ -232,12 +268,17 @@ double DlsSolver::step(Pose& pose) {
   for (int i = 0; i < m; ++i) dp_[i] = error_[i] * dp_scale;
   constraint_jacobian(skeleton_, pose, constraints_, com_scratch_, jacobian_.data());
 
+  // the rest pull's wish, z = g (q_rest - q)
+  const bool pull = settings_.rest_pull > 0.0;
+  if (pull)
+    for (int k = 0; k < n; ++k) pull_[k] = settings_.rest_pull * (rest_[k] - pose.q[k]);
+
   // solve over every DOF; if that crosses a limit, lock those DOF and re-solve for the rest
   const double damping = settings_.damping * damping_scale_;
   last_step_.free_dof = n;
   last_step_.under_determined = m <= n;
   bool solved = solve_dense(jacobian_.data(), m, n, weights_.data(), inv_weights_.data(),
-                            unit_weights_, damping, dtheta_.data());
+                            unit_weights_, damping, pull ? pull_.data() : nullptr, dtheta_.data());
   if (solved && settings_.respect_limits) {
     bool crosses = false;
     for (int k : skeleton_.limited_dofs()) {
@@ -280,9 +321,10 @@ double DlsSolver::step(Pose& pose) {
   const double reached = constraint_errors(skeleton_, pose, constraints_, error_.data());
   const double actual = error2 - squared_error(m);
 
-  // guard: never accept a step that does not reduce the error
+  // guard: never accept a step that does not reduce the error (while it is above the tolerance:
+  // below it, the rest pull may trade a little of it)
   if (settings_.adaptive_damping) {
-    if (!(actual > 0.0)) {
+    if (!(actual > 0.0) && reached > settings_.tolerance) {
       std::copy(q_before_.begin(), q_before_.end(), pose.q.begin());
       forward_kinematics(skeleton_, pose);
       reject_step();
@@ -303,13 +345,13 @@ void DlsSolver::reject_step() {
   damping_growth_ = std::min(damping_growth_ * 2.0, kMaxDampingScale);
 }
 
-SolveResult DlsSolver::solve(Pose& pose) {
+SolveResult DlsSolver::solve_once(Pose& pose, int max_iterations) {
   SolveResult result;
   damping_scale_ = 1.0;
   damping_growth_ = kInitialDampingGrowth;
   result.residual = residual(pose);
   int still = 0;
-  while (result.residual > settings_.tolerance && result.iterations < settings_.max_iterations) {
+  while (result.residual > settings_.tolerance && result.iterations < max_iterations) {
     result.residual = step(pose);
     ++result.iterations;
     still = last_step_.max_joint_step <= kSettledJointStep ? still + 1 : 0;
@@ -317,6 +359,56 @@ SolveResult DlsSolver::solve(Pose& pose) {
   }
   result.converged = result.residual <= settings_.tolerance;
   return result;
+}
+
+void DlsSolver::randomize(std::vector<double>& q) {
+  // xorshift32: small, fast and the same on every platform
+  const auto uniform = [this](double lo, double hi) {
+    rng_state_ ^= rng_state_ << 13;
+    rng_state_ ^= rng_state_ >> 17;
+    rng_state_ ^= rng_state_ << 5;
+    return lo + (hi - lo) * (static_cast<double>(rng_state_) / 4294967296.0);
+  };
+  for (int k = 0; k < skeleton_.dof_count(); ++k) {
+    const double lo = skeleton_.lower(k), hi = skeleton_.upper(k);
+    if (std::isfinite(lo) && std::isfinite(hi)) {
+      q[k] = uniform(lo, hi);
+    } else if (skeleton_.dof_is_rotation(k)) {
+      q[k] = std::clamp(uniform(-kPi, kPi), lo, hi);
+    }  // an unlimited slide (a free root's translation) keeps its value
+  }
+}
+
+SolveResult DlsSolver::solve(Pose& pose) {
+  const auto start = std::chrono::steady_clock::now();
+  SolveResult best = solve_once(pose, settings_.max_iterations);
+  if (best.converged || !settings_.restarts || settings_.budget_ms <= 0.0) return best;
+
+  // stalled: random restarts within the time budget, keeping the best pose
+  std::vector<double> best_q = pose.q;
+  int iterations = best.iterations, attempts = 1;
+  const auto budget = std::chrono::duration<double, std::milli>(settings_.budget_ms);
+  // max_iterations caps the steps of all attempts together
+  while (std::chrono::steady_clock::now() - start < budget &&
+         iterations < settings_.max_iterations) {
+    randomize(pose.q);
+    forward_kinematics(skeleton_, pose);
+    const SolveResult r = solve_once(pose, settings_.max_iterations - iterations);
+    iterations += r.iterations;
+    ++attempts;
+    if (r.residual < best.residual) {
+      best = r;
+      best_q = pose.q;
+    }
+    if (r.converged) break;
+  }
+  if (pose.q != best_q) {
+    pose.q = best_q;
+    forward_kinematics(skeleton_, pose);
+  }
+  best.iterations = iterations;
+  best.attempts = attempts;
+  return best;
 }
 
 }  // namespace marionette

@@ -30,6 +30,21 @@ void point_jacobian(const Skeleton& skeleton, const Pose& pose, int link, const 
   }
 }
 
+void angular_jacobian(const Skeleton& skeleton, const Pose& pose, int link, double* out) {
+  const int n = skeleton.dof_count();
+  std::fill(out, out + 3 * n, 0.0);
+  for (int j = link; j >= 0; j = skeleton.parent(j)) {
+    const int end = skeleton.dof_offset(j) + skeleton.dof_count(j);
+    for (int k = skeleton.dof_offset(j); k < end; ++k) {
+      if (!skeleton.dof_is_rotation(k)) continue;
+      const Vec3& a = pose.dof_axis_world[k];
+      out[k] = a.x;
+      out[n + k] = a.y;
+      out[2 * n + k] = a.z;
+    }
+  }
+}
+
 Matrix point_jacobian(const Skeleton& skeleton, const Pose& pose, int link, const Vec3& p_body) {
   Matrix j(3, skeleton.dof_count());
   point_jacobian(skeleton, pose, link, p_body, j.data());

@@ -94,7 +94,14 @@ TEST(SolveCommand, BadInputExitsTwoWithOneLine) {
        "marionette solve: --iterations: expected a positive whole number, got '0'\n"},
       {"--model arm2" + p + " --com-xy 1",
        "marionette solve: --com-xy: expected 2 numbers (x,y), got 1\n"},
-      {"--model arm2", "marionette solve: nothing to solve: give --pin or --com-xy\n"},
+      {"--model arm2", "marionette solve: nothing to solve: give --pin, --orient or --com-xy\n"},
+      {"--model arm2 --orient forearm",
+       "marionette solve: --orient: expected LINK=rx,ry,rz, got 'forearm'\n"},
+      {"--model arm2 --orient hand=0,0,0", "marionette solve: --orient: unknown link 'hand'\n"},
+      {"--model arm2" + p + " --rest-pull 2",
+       "marionette solve: --rest-pull: expected a number in [0, 1], got '2'\n"},
+      {"--model arm2" + p + " --budget-ms -1",
+       "marionette solve: --budget-ms: expected milliseconds >= 0, got '-1'\n"},
       {"--model " + test::test_data_dir() + "/malformed.model" + p,
        "marionette solve: " + test::test_data_dir() +
            "/malformed.model:7: expected 3 numbers x y z after 'axis', got 2 values\n"},
@@ -106,11 +113,40 @@ TEST(SolveCommand, BadInputExitsTwoWithOneLine) {
   }
 }
 
+TEST(SolveCommand, OrientationRestPullAndRestarts) {
+  // the forearm pointing straight up: rotation vector (0, -pi/2, 0) turns +x (the forearm's rest
+  // direction) to +z; with the tip pinned 1.5 m above the shoulder this is the straight arm
+  const auto r =
+      run_command(marionette_exe() +
+                  " solve --model arm2 --pin forearm:0.7,0,0=0,0,2.5 "
+                  "--orient forearm=0,-1.5707963267948966,0 --rest-pull 0.1 --budget-ms 2 --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto doc = test::parse_json(r.out);
+  ASSERT_TRUE(doc.has_value()) << r.out;
+  EXPECT_TRUE((*doc)["converged"].boolean);
+  EXPECT_GE((*doc)["attempts"].number, 1);
+  const auto q = (*doc)["q"].numbers();
+  EXPECT_NEAR(q[0], 1.5707963267948966, 1e-6);
+  EXPECT_NEAR(q[1], 0.0, 1e-6);
+  // a target out of reach: restarts are tried within the budget and counted
+  const auto far = run_command(
+      marionette_exe() + " solve --model arm2 --pin forearm:0.7,0,0=5,0,1 --budget-ms 3 --json");
+  const auto d2 = test::parse_json(far.out);
+  ASSERT_TRUE(d2.has_value()) << far.out;
+  EXPECT_FALSE((*d2)["converged"].boolean);
+  EXPECT_GT((*d2)["attempts"].number, 1);
+  const auto none = run_command(
+      marionette_exe() + " solve --model arm2 --pin forearm:0.7,0,0=5,0,1 --budget-ms 0 --json");
+  const auto d3 = test::parse_json(none.out);
+  ASSERT_TRUE(d3.has_value()) << none.out;
+  EXPECT_EQ((*d3)["attempts"].number, 1);
+}
+
 TEST(SolveCommand, HelpListsEveryOption) {
   const auto r = run_command(marionette_exe() + " solve --help");
   ASSERT_EQ(r.exit_code, 0);
-  for (const char* opt : {"--model", "--pin", "--com-xy", "--damping", "--weights", "--q0",
-                          "--iterations", "--tol", "--json"})
+  for (const char* opt : {"--model", "--pin", "--orient", "--com-xy", "--rest-pull", "--budget-ms",
+                          "--damping", "--weights", "--q0", "--iterations", "--tol", "--json"})
     EXPECT_NE(r.out.find(opt), std::string::npos) << opt;
 }
 

@@ -202,6 +202,94 @@ TEST(Dls, HeavyJointsMoveLess) {
   }
 }
 
+TEST(Dls, OrientationPinHoldsWhileAPointPinIsDragged) {
+  // a 4-link spatial revolute chain: the tip link's orientation is pinned, its tip point dragged
+  // along a small circle; the orientation must stay within 1e-6 rad throughout
+  const Skeleton s = test::make_chain(JointType::kRevolute, 6);
+  Pose pose(s);
+  pose.q = {0.2, -0.3, 0.4, 0.1, -0.2, 0.3};
+  forward_kinematics(s, pose);
+  const int tip = s.link_count() - 1;
+  const Vec3 p_body(0.05, 0.1, 0.25);
+  DlsSolver solver(s);
+  solver.settings().damping = 1e-6;
+  const Mat3 held = pose.world_from_body[tip].rotation;
+  solver.constraints().orientations.push_back({tip, held, 0.0});
+  const Vec3 start = point_world(pose, tip, p_body);
+  solver.constraints().pins.push_back({tip, p_body, start});
+  double worst_angle = 0.0;
+  for (int i = 1; i <= 400; ++i) {
+    const double a = 0.01 * i;
+    solver.constraints().pins[0].target =
+        start + 0.02 * Vec3(std::sin(a), 1.0 - std::cos(a), 0.5 * std::sin(a));
+    for (int k = 0; k < 5; ++k) solver.step(pose);
+    const Vec3 r = log_so3(held * glm::transpose(pose.world_from_body[tip].rotation));
+    worst_angle = std::max(worst_angle, norm(r));
+  }
+  EXPECT_LE(worst_angle, 1e-6);
+  EXPECT_LE(solver.residual(pose), 1e-6);  // and the point followed its target
+}
+
+TEST(Dls, RestPullLeavesRedundantJointsNearerRest) {
+  // chain10 starts zig-zagged (far from rest in the null space of its tip pin); the tip is
+  // dragged out to the side and back. Without the pull the zig-zag stays; with it the redundant
+  // joints end much closer to the rest pose, and the pin is still met.
+  const Model m = test::load_bundled("chain10.model");
+  const Skeleton& s = m.skeleton;
+  const int link = s.find_link("link10");
+  const auto distance_from_rest = [&](double pull) {
+    DlsSolver solver(s);
+    solver.settings().rest_pull = pull;
+    Pose pose(s);
+    for (int k = 0; k < 10; ++k) pose.q[k] = k % 2 == 0 ? 0.5 : -0.45;
+    forward_kinematics(s, pose);
+    const Vec3 start = point_world(pose, link, {0, 0, 0.2});
+    solver.constraints().pins.push_back({link, {0, 0, 0.2}, start});
+    for (int i = 0; i <= 200; ++i) {
+      const double t = i <= 100 ? i / 100.0 : (200 - i) / 100.0;  // out and back
+      solver.constraints().pins[0].target = start + Vec3(0.6 * t, 0, -0.4 * t);
+      for (int k = 0; k < 4; ++k) solver.step(pose);
+    }
+    for (int k = 0; k < 200; ++k) solver.step(pose);  // released: settle
+    EXPECT_LE(solver.residual(pose), 1e-6) << "pull " << pull;
+    double d = 0.0;
+    for (double v : pose.q) d += v * v;
+    return std::sqrt(d);
+  };
+  const double without = distance_from_rest(0.0);
+  const double with = distance_from_rest(0.1);
+  EXPECT_LT(with, 0.5 * without) << "without " << without << ", with " << with;
+}
+
+TEST(Dls, RestartsFindWhatOneAttemptMisses) {
+  // the chain10 target from a folded pose that leaves a single DLS run in a local minimum
+  // against its joint limits (found by the random-target test): restarts reach it
+  const Model m = test::load_bundled("chain10.model");
+  const Skeleton& s = m.skeleton;
+  const int link = s.find_link("link10");
+  const Vec3 target(-0.384312, 0, -1.36661);
+  for (bool restarts : {false, true}) {
+    DlsSolver solver(s);
+    solver.settings().restarts = restarts;
+    solver.settings().budget_ms = 200.0;
+    solver.settings().tolerance = 1e-6;
+    solver.constraints().pins.push_back({link, {0, 0, 0.2}, target});
+    Pose pose(s);
+    const SolveResult r = solver.solve(pose);
+    if (restarts) {
+      EXPECT_TRUE(r.converged) << r.residual << " after " << r.attempts << " attempts";
+      EXPECT_GT(r.attempts, 1);
+    } else {
+      EXPECT_FALSE(r.converged);
+      EXPECT_EQ(r.attempts, 1);
+    }
+    for (int k = 0; k < s.dof_count(); ++k) {
+      EXPECT_GE(pose.q[k], s.lower(k));
+      EXPECT_LE(pose.q[k], s.upper(k));
+    }
+  }
+}
+
 TEST(Dls, StepDoesNotAllocateAfterWarmUp) {
   // checked by the allocation-counting test binary (dls_alloc_test.cpp); here: same answer twice
   const Model m = test::load_bundled("chain10.model");

@@ -120,6 +120,34 @@ TEST(Jacobian, EveryBundledModel) {
   }
 }
 
+TEST(Jacobian, AngularMatchesFiniteDifferencesOfRotations) {
+  // omega_k = log(R(q + h e_k) R(q - h e_k)^T) / 2h
+  const Skeleton s = test::make_mixed_tree();
+  std::mt19937 rng(21);
+  Pose pose(s), plus(s), minus(s);
+  for (int trial = 0; trial < kPosesPerModel; ++trial) {
+    pose.q = test::random_q(s, rng);
+    forward_kinematics(s, pose);
+    for (int link = 0; link < s.link_count(); ++link) {
+      std::vector<double> j(static_cast<std::size_t>(3 * s.dof_count()));
+      angular_jacobian(s, pose, link, j.data());
+      for (int k = 0; k < s.dof_count(); ++k) {
+        plus.q = minus.q = pose.q;
+        plus.q[k] += kFiniteDifferenceStep;
+        minus.q[k] -= kFiniteDifferenceStep;
+        forward_kinematics(s, plus);
+        forward_kinematics(s, minus);
+        const Vec3 w = log_so3(plus.world_from_body[link].rotation *
+                               glm::transpose(minus.world_from_body[link].rotation)) /
+                       (2.0 * kFiniteDifferenceStep);
+        for (int r = 0; r < 3; ++r)
+          ASSERT_NEAR(j[static_cast<std::size_t>(r * s.dof_count() + k)], w[r], kJacobianTolerance)
+              << "link " << link << " dof " << s.dof_name(k);
+      }
+    }
+  }
+}
+
 TEST(Jacobian, NonAncestorColumnsAreZero) {
   const Skeleton s = test::make_mixed_tree();
   Pose pose(s);
