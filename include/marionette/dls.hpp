@@ -27,6 +27,7 @@
 // the best pose found.
 #pragma once
 
+#include <chrono>
 #include <cstdint>
 #include <vector>
 
@@ -106,8 +107,10 @@ class DlsSolver {
   // With `pull` (n entries, nullable) the null-space pull of that vector is added.
   bool solve_dense(const double* jac, int m, int n, const double* w, const double* inv_w, bool unit,
                    double damping, const double* pull, double* dtheta);
-  // One run of the step loop (no restarts), at most max_iterations steps.
-  SolveResult solve_once(Pose& pose, int max_iterations);
+  using Clock = std::chrono::steady_clock;
+  // One run of the step loop (no restarts), at most max_iterations steps; with a deadline it also
+  // stops when out of time or stalled (see dls.cpp).
+  SolveResult solve_once(Pose& pose, int max_iterations, const Clock::time_point* deadline);
   // A random pose within the joint limits (unlimited angles in [-pi, pi], free translations kept).
   void randomize(std::vector<double>& q);
   // Locks the DOF that dtheta_ would take past a limit and re-solves for the others until none
@@ -123,6 +126,7 @@ class DlsSolver {
   std::vector<double> weights_, inv_weights_, rest_;
   bool unit_weights_ = true;
   double damping_scale_ = 1.0;
+  double min_damping_scale_ = 1.0;  // the guard's floor: 1 in step(), lower inside solve()
   double damping_growth_ = 2.0;
   StepInfo last_step_;
 

@@ -22,10 +22,20 @@ constexpr double kAutoTargetStepFraction = 0.1;
 constexpr double kMinDampingShrink = 1.0 / 3.0;
 constexpr double kInitialDampingGrowth = 2.0;
 constexpr double kMaxDampingScale = 1e12;
+// solve() lets the guard take the damping below the user's delta, down to this factor, so that a
+// batch solve converges fast even at singular poses (Levenberg-Marquardt's lambda -> 0); the
+// interactive step keeps delta as a floor (the user's choice of smoothness).
+constexpr double kSolveMinDampingScale = 1e-6;
 // solve(): this many consecutive steps that move no DOF by more than kSettledJointStep (radians,
 // or metres) mean it has settled.
 constexpr int kSettledSteps = 10;
 constexpr double kSettledJointStep = 1e-12;
+// solve() with restarts: an attempt whose residual has not fallen by kStallImprovement (relative)
+// within kStallWindow steps has stalled and is abandoned for a new seed; the clock is read every
+// kClockEvery steps.
+constexpr int kStallWindow = 50;
+constexpr double kStallImprovement = 0.01;
+constexpr int kClockEvery = 16;
 // Rest pull: the null-space projector uses J W^-1 J^T + e I with e this fraction of its largest
 // diagonal entry: exact to ~1e-9 where J has rank, and never amplifying where it has not.
 constexpr double kNullSpaceRegularization = 1e-9;
@@ -332,7 +342,8 @@ double DlsSolver::step(Pose& pose) {
     }
     const double rho = predicted > 0.0 ? actual / predicted : 1.0;
     const double t = 2.0 * rho - 1.0;
-    damping_scale_ = std::max(1.0, damping_scale_ * std::max(kMinDampingShrink, 1.0 - t * t * t));
+    damping_scale_ =
+        std::max(min_damping_scale_, damping_scale_ * std::max(kMinDampingShrink, 1.0 - t * t * t));
     damping_growth_ = kInitialDampingGrowth;
   }
   last_step_.accepted = true;
@@ -345,17 +356,28 @@ void DlsSolver::reject_step() {
   damping_growth_ = std::min(damping_growth_ * 2.0, kMaxDampingScale);
 }
 
-SolveResult DlsSolver::solve_once(Pose& pose, int max_iterations) {
+SolveResult DlsSolver::solve_once(Pose& pose, int max_iterations,
+                                  const Clock::time_point* deadline) {
   SolveResult result;
   damping_scale_ = 1.0;
   damping_growth_ = kInitialDampingGrowth;
   result.residual = residual(pose);
   int still = 0;
+  double window_start = result.residual;  // residual at the start of the stall window
   while (result.residual > settings_.tolerance && result.iterations < max_iterations) {
     result.residual = step(pose);
     ++result.iterations;
+    // settled: the joints stopped moving
     still = last_step_.max_joint_step <= kSettledJointStep ? still + 1 : 0;
     if (still >= kSettledSteps) break;
+    if (deadline) {
+      // stalled (too little progress to be worth the time), or out of time
+      if (result.iterations % kStallWindow == 0) {
+        if (result.residual > (1.0 - kStallImprovement) * window_start) break;
+        window_start = result.residual;
+      }
+      if (result.iterations % kClockEvery == 0 && Clock::now() >= *deadline) break;
+    }
   }
   result.converged = result.residual <= settings_.tolerance;
   return result;
@@ -380,20 +402,27 @@ void DlsSolver::randomize(std::vector<double>& q) {
 }
 
 SolveResult DlsSolver::solve(Pose& pose) {
-  const auto start = std::chrono::steady_clock::now();
-  SolveResult best = solve_once(pose, settings_.max_iterations);
-  if (best.converged || !settings_.restarts || settings_.budget_ms <= 0.0) return best;
+  const bool restarts = settings_.restarts && settings_.budget_ms > 0.0;
+  // for the solve only: damping may fall below delta (restored on every return)
+  struct Floor {
+    double& value;
+    ~Floor() { value = 1.0; }
+  } floor{min_damping_scale_};
+  min_damping_scale_ = kSolveMinDampingScale;
+  const Clock::time_point deadline =
+      Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                         std::chrono::duration<double, std::milli>(settings_.budget_ms));
+  SolveResult best = solve_once(pose, settings_.max_iterations, restarts ? &deadline : nullptr);
+  if (best.converged || !restarts) return best;
 
-  // stalled: random restarts within the time budget, keeping the best pose
+  // stalled: random restarts within the time budget, keeping the best pose; max_iterations caps
+  // the steps of all attempts together
   std::vector<double> best_q = pose.q;
   int iterations = best.iterations, attempts = 1;
-  const auto budget = std::chrono::duration<double, std::milli>(settings_.budget_ms);
-  // max_iterations caps the steps of all attempts together
-  while (std::chrono::steady_clock::now() - start < budget &&
-         iterations < settings_.max_iterations) {
+  while (Clock::now() < deadline && iterations < settings_.max_iterations) {
     randomize(pose.q);
     forward_kinematics(skeleton_, pose);
-    const SolveResult r = solve_once(pose, settings_.max_iterations - iterations);
+    const SolveResult r = solve_once(pose, settings_.max_iterations - iterations, &deadline);
     iterations += r.iterations;
     ++attempts;
     if (r.residual < best.residual) {

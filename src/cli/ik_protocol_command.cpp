@@ -1,0 +1,176 @@
+// marionette ik-protocol: TRAC-IK's evaluation protocol on a robot arm.
+//
+// Beeson and Ames (TRAC-IK, Humanoids 2015) measure a solver on an arm by sampling random joint
+// configurations within the limits, taking each one's end-effector pose from forward kinematics as
+// the target, and solving from a seed at the middle of the limits; a solve counts when the pose is
+// met within the tolerance inside the time budget. The full pose is three position pins on the
+// last link (its origin and two points kPinSpread away along its x and y axes), so position and
+// orientation are both held.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <ostream>
+#include <random>
+
+#include "cli_values.hpp"
+#include "command.hpp"
+#include "marionette/dls.hpp"
+#include "marionette/json_writer.hpp"
+#include "marionette/text.hpp"
+
+namespace marionette::cli {
+namespace {
+
+// Distance of the two off-origin pins from the end link's origin, metres.
+constexpr double kPinSpread = 0.1;
+// TRAC-IK's defaults: 1e-5 m, 5 ms.
+constexpr double kDefaultTolerance = 1e-5;
+constexpr double kDefaultBudgetMs = 5.0;
+constexpr int kDefaultSamples = 10000;
+
+int bad(std::ostream& err, const std::string& message) {
+  err << "marionette ik-protocol: " << message << '\n';
+  return kExitBadInput;
+}
+
+double percentile(std::vector<double> v, double p) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  const std::size_t i = std::min(v.size() - 1, static_cast<std::size_t>(p * (v.size() - 1) + 0.5));
+  return v[i];
+}
+
+int run(const ParsedArgs& args, std::ostream& out, std::ostream& err) {
+  Result<Model> model = load_model_arg(*args.get("model"));
+  if (!model) return bad(err, model.error());
+  const Skeleton& s = model->skeleton;
+
+  int samples = kDefaultSamples;
+  if (const auto v = args.get("samples")) {
+    const auto n = parse_count(*v);
+    if (!n || *n == 0)
+      return bad(err, "--samples: expected a positive whole number, got '" + *v + "'");
+    samples = *n;
+  }
+  double budget_ms = kDefaultBudgetMs, tolerance = kDefaultTolerance;
+  if (const auto v = args.get("budget-ms")) {
+    const auto b = parse_number(*v);
+    if (!b || !(*b > 0.0))
+      return bad(err, "--budget-ms: expected a positive number, got '" + *v + "'");
+    budget_ms = *b;
+  }
+  if (const auto v = args.get("tol")) {
+    const auto t = parse_number(*v);
+    if (!t || !(*t > 0.0)) return bad(err, "--tol: expected a positive number, got '" + *v + "'");
+    tolerance = *t;
+  }
+  unsigned seed = 1;
+  if (const auto v = args.get("seed")) {
+    const auto n = parse_count(*v);
+    if (!n) return bad(err, "--seed: expected a whole number, got '" + *v + "'");
+    seed = static_cast<unsigned>(*n);
+  }
+
+  // the end effector: the last link; the seed pose: the middle of every limited range
+  const int tip = s.link_count() - 1;
+  std::vector<double> middle(static_cast<std::size_t>(s.dof_count()), 0.0);
+  for (int k = 0; k < s.dof_count(); ++k)
+    if (std::isfinite(s.lower(k)) && std::isfinite(s.upper(k)))
+      middle[k] = 0.5 * (s.lower(k) + s.upper(k));
+  const Vec3 points[3] = {{0, 0, 0}, {kPinSpread, 0, 0}, {0, kPinSpread, 0}};
+
+  DlsSolver solver(s);
+  DlsSettings& settings = solver.settings();
+  settings.damping = model->damping;
+  settings.tolerance = tolerance;
+  settings.budget_ms = budget_ms;
+  settings.restarts = true;
+  settings.max_iterations = 1 << 30;  // the time budget decides
+  for (const Vec3& p : points) solver.constraints().pins.push_back({tip, p, Vec3(0.0)});
+
+  std::mt19937 rng(seed);
+  Pose goal(s), pose(s);
+  std::vector<double> times_us, attempts;
+  times_us.reserve(static_cast<std::size_t>(samples));
+  int solved = 0;
+  const bool progress = !args.has("json");
+  for (int i = 0; i < samples; ++i) {
+    // a random configuration within the limits (continuous joints in [-pi, pi]); its pose is the
+    // target
+    for (int k = 0; k < s.dof_count(); ++k) {
+      const double lo = std::isfinite(s.lower(k)) ? s.lower(k) : -kPi;
+      const double hi = std::isfinite(s.upper(k)) ? s.upper(k) : kPi;
+      goal.q[k] = std::uniform_real_distribution<double>(lo, hi)(rng);
+    }
+    forward_kinematics(s, goal);
+    for (int p = 0; p < 3; ++p)
+      solver.constraints().pins[p].target = point_world(goal, tip, points[p]);
+
+    pose.q = middle;
+    forward_kinematics(s, pose);
+    const auto start = std::chrono::steady_clock::now();
+    const SolveResult r = solver.solve(pose);
+    const auto stop = std::chrono::steady_clock::now();
+    times_us.push_back(std::chrono::duration<double, std::micro>(stop - start).count());
+    attempts.push_back(r.attempts);
+    solved += r.converged ? 1 : 0;
+    if (progress && ((i + 1) % 1000 == 0 || i + 1 == samples)) {
+      char line[128];
+      std::snprintf(line, sizeof line, "\r%s: %d/%d samples, %.2f%% solved", s.name().c_str(),
+                    i + 1, samples, 100.0 * solved / (i + 1));
+      err << line << std::flush;
+    }
+  }
+  if (progress) err << '\n';
+
+  double mean_us = 0.0, mean_attempts = 0.0;
+  for (std::size_t i = 0; i < times_us.size(); ++i)
+    mean_us += times_us[i], mean_attempts += attempts[i];
+  mean_us /= samples;
+  mean_attempts /= samples;
+  const double rate = 100.0 * solved / samples;
+  if (args.has("json")) {
+    JsonWriter j;
+    j.begin_object().key("model").value(s.name()).key("dof").value(s.dof_count());
+    j.key("samples").value(samples).key("solved").value(solved).key("success_percent").value(rate);
+    j.key("mean_us").value(mean_us).key("median_us").value(percentile(times_us, 0.5));
+    j.key("p95_us").value(percentile(times_us, 0.95)).key("mean_attempts").value(mean_attempts);
+    j.key("tolerance_m").value(tolerance).key("budget_ms").value(budget_ms).end_object();
+    out << j.str() << '\n';
+  } else {
+    char line[256];
+    std::snprintf(line, sizeof line,
+                  "%s (%d DOF): %d/%d solved (%.2f%%), time mean %.0f us, median %.0f us, p95 %.0f "
+                  "us, %.2f attempts on average (tolerance %g m, budget %g ms)\n",
+                  s.name().c_str(), s.dof_count(), solved, samples, rate, mean_us,
+                  percentile(times_us, 0.5), percentile(times_us, 0.95), mean_attempts, tolerance,
+                  budget_ms);
+    out << line;
+  }
+  return kExitOk;
+}
+
+}  // namespace
+
+Command ik_protocol_command() {
+  return {
+      "ik-protocol",
+      "TRAC-IK's benchmark on an arm: random reachable poses, success rate and time",
+      "marionette ik-protocol --model ARM.urdf [--samples N] [--budget-ms MS] [--tol T] [--seed S] "
+      "[--json]",
+      "Samples N configurations within the joint limits, takes each one's end-link pose from\n"
+      "forward kinematics as the target (three pins on the last link: full position and\n"
+      "orientation), and solves from the middle of the limits with damped least squares and\n"
+      "random restarts within the time budget. Prints the share solved within the tolerance\n"
+      "and the solve times (TRAC-IK, Beeson and Ames 2015: 10000 samples, 1e-5 m, 5 ms).",
+      {{"model", "FILE", "a robot arm (.urdf or .model)", false, true},
+       {"samples", "N", "random configurations (default 10000)"},
+       {"budget-ms", "MS", "time budget per solve (default 5)"},
+       {"tol", "T", "tolerance per pin in metres (default 1e-5)"},
+       {"seed", "S", "random seed (default 1)"},
+       {"json", "", "print JSON"}},
+      run};
+}
+
+}  // namespace marionette::cli
