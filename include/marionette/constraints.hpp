@@ -17,11 +17,16 @@
 
 namespace marionette {
 
+// Every constraint has a weight (> 0, default 1) that scales its rows in the least-squares
+// problem, so the solver minimises sum_c weight_c^2 |e_c|^2 (+ damping). Residuals and tolerances
+// are always of the unweighted errors.
+
 // Holds the world point p_body of `link` at `target`.
 struct Pin {
   int link = 0;
   Vec3 p_body{0.0};
   Vec3 target{0.0};
+  double weight = 1.0;
 };
 
 // Holds the world orientation of `link` at `target` (world_from_body rotation).
@@ -29,6 +34,7 @@ struct OrientationPin {
   int link = 0;
   Mat3 target{1.0};
   double length = 0.0;  // metres per radian; 0 = 0.1 * skeleton.characteristic_length()
+  double weight = 1.0;
 };
 
 // Holds the whole-body centre of mass's floor projection (x, y) at (x, y).
@@ -36,6 +42,7 @@ struct ComConstraint {
   bool enabled = false;
   double x = 0.0;
   double y = 0.0;
+  double weight = 1.0;
 };
 
 struct Constraints {
@@ -50,6 +57,9 @@ struct Constraints {
     return static_cast<int>(pins.size() + orientations.size()) + (com.enabled ? 1 : 0);
   }
 };
+
+// Writes rows() row weights (each constraint's weight on its rows); returns false if all are 1.
+bool constraint_row_weights(const Constraints& c, double* weights);
 
 // The length an orientation pin's rows are scaled by (its own, or the skeleton's default).
 double orientation_length(const Skeleton& skeleton, const OrientationPin& pin);

@@ -132,7 +132,8 @@ class DlsSolver {
 
   // workspace, sized when the number of rows or DOF changes
   int ws_rows_ = -1, ws_dof_ = -1;
-  std::vector<double> error_, dp_, jd_, jacobian_, scaled_, system_, rhs_, dtheta_, q_before_;
+  std::vector<double> error_, dp_, jd_, row_weight_, jacobian_, scaled_, system_, rhs_, dtheta_,
+      q_before_;
   bool jd_valid_ = false;  // jd_ holds J dtheta (the under-determined solve gives it exactly)
   std::vector<double> compact_, compact_w_, compact_inv_w_, compact_dtheta_, compact_pull_;
   std::vector<double> gram_, null_rhs_, pull_;

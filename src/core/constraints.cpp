@@ -66,6 +66,18 @@ void constraint_jacobian(const Skeleton& skeleton, const Pose& pose, const Const
   }
 }
 
+bool constraint_row_weights(const Constraints& c, double* weights) {
+  bool weighted = false;
+  const auto put = [&](double w, int rows) {
+    for (int r = 0; r < rows; ++r) *weights++ = w;
+    weighted = weighted || w != 1.0;
+  };
+  for (const Pin& pin : c.pins) put(pin.weight, 3);
+  for (const OrientationPin& o : c.orientations) put(o.weight, 3);
+  if (c.com.enabled) put(c.com.weight, 2);
+  return weighted;
+}
+
 double max_constraint_error(const Constraints& c, const double* errors) {
   double worst = 0.0;
   for (std::size_t i = 0; i < c.pins.size() + c.orientations.size(); ++i, errors += 3)

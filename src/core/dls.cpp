@@ -83,6 +83,7 @@ void DlsSolver::size_workspace(int m, int n) {
   error_.resize(um);
   dp_.resize(um);
   jd_.resize(um);
+  row_weight_.resize(um);
   jacobian_.resize(um * un);
   scaled_.resize(um * un);
   compact_.resize(um * un);
@@ -268,8 +269,12 @@ double DlsSolver::step(Pose& pose) {
   last_step_.rows = m;
   if (m == 0 || n == 0) return 0.0;
 
-  // errors, and dp scaled down so that no constraint asks for more than the per-step cap
+  // errors (weighted by their constraints' weights from here on), and dp scaled down so that no
+  // constraint asks for more than the per-step cap
   const double worst = constraint_errors(skeleton_, pose, constraints_, error_.data());
+  const bool weighted_rows = constraint_row_weights(constraints_, row_weight_.data());
+  if (weighted_rows)
+    for (int r = 0; r < m; ++r) error_[r] *= row_weight_[r];
   const double error2 = squared_error(m);
   const double cap = settings_.max_target_step > 0.0
                          ? settings_.max_target_step
@@ -277,6 +282,9 @@ double DlsSolver::step(Pose& pose) {
   const double dp_scale = worst > cap ? cap / worst : 1.0;
   for (int i = 0; i < m; ++i) dp_[i] = error_[i] * dp_scale;
   constraint_jacobian(skeleton_, pose, constraints_, com_scratch_, jacobian_.data());
+  if (weighted_rows)
+    for (int r = 0; r < m; ++r)
+      for (int k = 0; k < n; ++k) jacobian_[static_cast<std::size_t>(r * n + k)] *= row_weight_[r];
 
   // the rest pull's wish, z = g (q_rest - q)
   const bool pull = settings_.rest_pull > 0.0;
@@ -329,6 +337,8 @@ double DlsSolver::step(Pose& pose) {
   recentre_rotations(skeleton_, pose.q);
   forward_kinematics(skeleton_, pose);
   const double reached = constraint_errors(skeleton_, pose, constraints_, error_.data());
+  if (weighted_rows)
+    for (int r = 0; r < m; ++r) error_[r] *= row_weight_[r];
   const double actual = error2 - squared_error(m);
 
   // guard: never accept a step that does not reduce the error (while it is above the tolerance:
