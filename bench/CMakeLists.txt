@@ -24,6 +24,12 @@ add_executable(marionette_bench
 if(MARIONETTE_PINOCCHIO_PREFIX AND EXISTS "${MARIONETTE_PINOCCHIO_PREFIX}/include/pinocchio")
   message(STATUS "marionette: benchmarking against Pinocchio from ${MARIONETTE_PINOCCHIO_PREFIX}")
   target_sources(marionette_bench PRIVATE pinocchio_peer.cpp)
+  file(GLOB _pin_dist "${MARIONETTE_PINOCCHIO_PREFIX}/../pin-*.dist-info")
+  if(_pin_dist)
+    list(GET _pin_dist 0 _pin_dist)
+    string(REGEX REPLACE ".*/pin-([^/]*)\\.dist-info$" "\\1" _pin_version "${_pin_dist}")
+    target_compile_definitions(marionette_bench PRIVATE MARIONETTE_PINOCCHIO_VERSION="${_pin_version}")
+  endif()
   target_include_directories(marionette_bench SYSTEM PRIVATE "${MARIONETTE_PINOCCHIO_PREFIX}/include")
   # header-only use of Pinocchio needs Boost.MPL/Fusion limits raised (PLATFORM.md)
   target_compile_definitions(marionette_bench PRIVATE BOOST_MPL_LIMIT_LIST_SIZE=30
@@ -41,3 +47,10 @@ target_compile_definitions(marionette_bench PRIVATE MARIONETTE_MODELS_DIR="${PRO
   EIGEN_MAX_ALIGN_BYTES=16)
 target_compile_options(marionette_bench PRIVATE -fvisibility=hidden -fvisibility-inlines-hidden)
 set_target_properties(marionette_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+
+# CI runs the benchmarks only as a smoke test: the cross-checks, then one iteration of each
+if(MARIONETTE_TESTS)
+  add_test(NAME bench_smoke
+    COMMAND marionette_bench --benchmark_min_time=0 --benchmark_repetitions=1)
+  set_tests_properties(bench_smoke PROPERTIES LABELS bench TIMEOUT 300)
+endif()

@@ -180,8 +180,18 @@ struct ModelCase {
   std::unique_ptr<Model> model;
   std::unique_ptr<Pose> pose;
   std::unique_ptr<DlsSolver> solver;
-  std::vector<Vec3> rest_targets;
+  std::vector<Vec3> rest_targets;  // the pins' points at the rest pose
+  std::vector<Vec3> goal_targets;  // ... and at a second pose, the full solve's reachable goal
+  Vec3 goal_com{0.0};
 };
+
+// The full solve's goal pose: every DOF moved by a fixed small amount (within limits).
+std::vector<double> model_goal_q(const Skeleton& s) {
+  std::vector<double> q(static_cast<std::size_t>(s.dof_count()));
+  for (int k = 0; k < s.dof_count(); ++k) q[k] = 0.15 * std::sin(1.3 * k + 0.5);
+  clamp_to_limits(s, q);
+  return q;
+}
 
 std::vector<ModelCase>& model_cases() {
   static std::vector<ModelCase> all = [] {
@@ -206,6 +216,12 @@ std::vector<ModelCase>& model_cases() {
           c.solver->constraints().pins.push_back({i, p, point_world(*c.pose, i, p)});
           c.rest_targets.push_back(point_world(*c.pose, i, p));
         }
+      Pose goal(s);
+      goal.q = model_goal_q(s);
+      forward_kinematics(s, goal);
+      for (const Pin& pin : c.solver->constraints().pins)
+        c.goal_targets.push_back(point_world(goal, pin.link, pin.p_body));
+      c.goal_com = center_of_mass(s, goal);
       if (std::string(name) == "humanoid") {
         const Vec3 com = center_of_mass(s, *c.pose);
         c.solver->constraints().com = {true, com.x, com.y};
@@ -228,11 +244,20 @@ void run_model_op(const std::string& op, ModelCase& c, long iterations, long& ti
       c.solver->step(*c.pose);
     }
   } else if (op == "solve") {
+    // from the rest pose to where the pins (and the COM) are at the goal pose
+    Constraints& k = c.solver->constraints();
+    for (std::size_t p = 0; p < k.pins.size(); ++p) k.pins[p].target = c.goal_targets[p];
+    if (k.com.enabled) k.com.x = c.goal_com.x, k.com.y = c.goal_com.y;
     for (long i = 0; i < iterations; ++i) {
       c.pose->q.assign(c.pose->q.size(), 0.0);
       forward_kinematics(s, *c.pose);
-      c.solver->constraints().pins[0].target = c.rest_targets[0] + Vec3(0.02, -0.02, 0.02);
       c.solver->solve(*c.pose);
+    }
+    for (std::size_t p = 0; p < k.pins.size(); ++p) k.pins[p].target = c.rest_targets[p];
+    if (k.com.enabled) {
+      const Pose rest(s);
+      const Vec3 com = center_of_mass(s, rest);
+      k.com.x = com.x, k.com.y = com.y;
     }
   }
 }

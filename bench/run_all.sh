@@ -1,0 +1,42 @@
+#!/usr/bin/env bash
+# Regenerates bench/RESULTS.md: times every operation in one process (Google Benchmark, medians
+# of 5 repetitions), counts instructions per operation under callgrind, and writes the tables.
+# Usage: bench/run_all.sh BUILD_DIR [--quick]   (./dev bench calls it; --quick: 1 repetition)
+set -euo pipefail
+build=${1:?usage: bench/run_all.sh BUILD_DIR [--quick]}
+quick=${2:-}
+root=$(cd "$(dirname "$0")/.." && pwd)
+bench="$build/marionette_bench"
+out="$build/bench-results"
+mkdir -p "$out"
+
+reps=5
+[ "$quick" = "--quick" ] && reps=1
+
+echo "marionette: cross-checking the peers, then timing ($reps repetitions; a few minutes)"
+"$bench" --benchmark_repetitions="$reps" --benchmark_min_time=0.2 \
+  --benchmark_out="$out/timings.json" --benchmark_out_format=json | tee "$out/timings.txt" | grep -E '^check|_median|^(fk|jacobian|dls_step|solve)/' || true
+
+echo "marionette: counting instructions under callgrind"
+: >"$out/counts.tsv"
+ops="fk jacobian dls_step solve"
+chains="planar2 planar10 arm7 chain100 hand humanoid"
+libs="ours KDL Pinocchio"
+for op in $ops; do
+  for chain in $chains; do
+    for lib in $libs; do
+      case "$op" in solve) n=3 ;; *) n=200 ;; esac
+      file="$out/callgrind.$op.$chain.$lib"
+      if valgrind --tool=callgrind --instr-atstart=no --callgrind-out-file="$file" \
+        "$bench" --count "$op" "$chain" "$lib" "$n" >/dev/null 2>"$file.log"; then
+        ir=$(grep -E '^totals:' "$file" | tail -1 | awk '{print $2}')
+        printf '%s\t%s\t%s\t%s\t%s\n' "$op" "$chain" "$lib" "$n" "$ir" >>"$out/counts.tsv"
+      fi
+      rm -f "$file"
+    done
+  done
+  echo "  $op done"
+done
+
+python3 "$root/bench/write_results.py" "$out" "$root/bench/RESULTS.md"
+echo "marionette: wrote $root/bench/RESULTS.md"
