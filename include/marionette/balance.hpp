@@ -46,6 +46,13 @@ struct SupportBalance {
   double weight = kBalanceWeight;  // the COM rows' weight while active
 };
 
+// Sets com to keep the COM's xy in `hull`: active (weight settings.weight, target the nearest
+// point of the hull shrunk by the margin) while the COM is outside the shrunk hull, inactive
+// inside or when the hull has fewer than two points. Returns whether it is active.
+bool hold_com_in_polygon(const Skeleton& skeleton, const Pose& pose,
+                         const std::vector<Point2>& hull, ComConstraint& com,
+                         const SupportBalance& settings);
+
 // Updates c.com for support-polygon balance at the current pose: active (target: the nearest point
 // of the shrunk polygon) while the COM's xy is outside, inactive inside. Without two or more
 // support points there is no polygon to keep to and the COM rows are left inactive. Returns

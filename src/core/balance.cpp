@@ -119,18 +119,24 @@ Point2 nearest_in_polygon(const std::vector<Point2>& hull, Point2 p, double marg
   return best;
 }
 
-bool update_support_balance(const Skeleton& skeleton, const Pose& pose, Constraints& c,
-                            const SupportBalance& settings) {
-  const std::vector<Point2> hull = support_polygon(c, settings.floor_height);
-  const Vec3 com = center_of_mass(skeleton, pose);
-  const Point2 p{com.x, com.y};
+bool hold_com_in_polygon(const Skeleton& skeleton, const Pose& pose,
+                         const std::vector<Point2>& hull, ComConstraint& com,
+                         const SupportBalance& settings) {
+  const Vec3 c = center_of_mass(skeleton, pose);
+  const Point2 p{c.x, c.y};
   if (hull.size() < 2 || inside_polygon(hull, p, settings.margin)) {
-    c.com.enabled = false;
+    com.enabled = false;
     return false;
   }
   const Point2 target = nearest_in_polygon(hull, p, settings.margin);
-  c.com = {true, target.x, target.y, settings.weight};
+  com = {true, target.x, target.y, settings.weight};
   return true;
+}
+
+bool update_support_balance(const Skeleton& skeleton, const Pose& pose, Constraints& c,
+                            const SupportBalance& settings) {
+  return hold_com_in_polygon(skeleton, pose, support_polygon(c, settings.floor_height), c.com,
+                             settings);
 }
 
 }  // namespace marionette
