@@ -20,6 +20,7 @@ option(MARIONETTE_BENCH "Build the benchmarks in bench/ (needs Google Benchmark 
 
 include(cmake/Warnings.cmake)
 include(cmake/Sanitizers.cmake)
+include(cmake/Fuzz.cmake)
 
 find_package(glm QUIET)
 if(NOT glm_FOUND)
@@ -32,6 +33,17 @@ if(NOT glm_FOUND)
 endif()
 
 add_subdirectory(src/core)
+# the graphics layers, each built when its libraries are there (cmake/Graphics.cmake says which)
+include(cmake/Graphics.cmake)
+if(MARIONETTE_HAVE_RENDER)
+  add_subdirectory(src/render)
+endif()
+if(MARIONETTE_HAVE_HEADLESS)
+  add_subdirectory(src/headless)
+endif()
+if(MARIONETTE_HAVE_WINDOW)
+  add_subdirectory(src/app)
+endif()
 add_subdirectory(src/cli)
 
 if(MARIONETTE_TESTS)
@@ -41,4 +53,9 @@ endif()
 
 if(MARIONETTE_BENCH)
   add_subdirectory(bench)
+endif()
+
+# libFuzzer targets (clang only; cmake/Fuzz.cmake)
+if(MARIONETTE_FUZZ)
+  add_subdirectory(fuzz)
 endif()

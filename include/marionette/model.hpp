@@ -2,9 +2,11 @@
 // recommended damping), and where it came from.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "marionette/clip.hpp"
 #include "marionette/skeleton.hpp"
 
 namespace marionette {
@@ -26,6 +28,10 @@ struct Model {
   double damping = kDefaultDamping;  // recommended delta for this character, length^2
   std::string source;                // the file it was loaded from ("" if built in code)
   std::vector<std::string> notes;    // one-line remarks from the loader (e.g. meshes replaced)
+  // A keyframed motion that came with the file (a BVH's MOTION; none for .model files). When set,
+  // the forward-kinematics demo plays it instead of `animation`: sample_model_motion() (clip.hpp)
+  // picks whichever the model has. format_model() does not write it (clips have their own files).
+  std::optional<Clip> clip;
 
   static constexpr double kDefaultDamping = 1e-3;
 };

@@ -27,7 +27,8 @@ Result<Model> load_model_file(const std::filesystem::path& path);
 // Writes a .model file atomically (temporary file, then rename): on failure the old file is intact.
 Result<void> save_model_file(const Model& model, const std::filesystem::path& path);
 
-// Loads any supported character file, chosen by extension: .model (and, as importers land, others).
+// Loads any supported character file, chosen by extension: .model, .urdf (urdf_import.hpp) or
+// .bvh (bvh.hpp: the skeleton, and its motion as Model::clip).
 Result<Model> load_model(const std::filesystem::path& path);
 
 }  // namespace marionette

@@ -2,6 +2,7 @@
 //
 // A number is a whole token in C locale syntax ("1", "-2.5e-3"); "nan", "inf", empty tokens and
 // values out of double range are rejected. Angles may carry a "deg" suffix ("90deg" = pi / 2).
+// Files (models, URDF, BVH, clips) take numbers within +-kMaxFileNumber only.
 #pragma once
 
 #include <optional>
@@ -10,6 +11,14 @@
 #include <vector>
 
 namespace marionette {
+
+// The largest magnitude of a number in a character or clip file: a billion (metres, kilograms,
+// seconds, radians or degrees), far beyond any character, and far enough inside the double range
+// that every length, mass, norm and transform computed from such numbers stays finite (1e300 is a
+// double, but two of them apart overflow a distance).
+inline constexpr double kMaxFileNumber = 1e9;
+// How loaders say it in their errors.
+inline constexpr std::string_view kFileNumberRange = "within +-1e9";
 
 // The finite number the whole of `text` spells, or nullopt.
 std::optional<double> parse_number(std::string_view text);
@@ -25,11 +34,23 @@ std::optional<int> parse_count(std::string_view text);
 std::optional<std::vector<double>> parse_number_list(std::string_view text, char separator = ',',
                                                      bool angles = false);
 
+// Whether |value| <= kMaxFileNumber.
+bool within_file_range(double value);
+
 // Whitespace-separated tokens of a line, stopping at a '#' comment.
 std::vector<std::string_view> split_tokens(std::string_view line);
 
 // Whether `text` is valid UTF-8 (names in files must be).
 bool is_valid_utf8(std::string_view text);
+
+// `text` in single quotes for a one-line error message: line breaks, tabs, other control
+// characters and bytes that are not UTF-8 written as \n, \r, \t, \xNN (so a message stays one
+// printable line whatever a file holds), and text past kMaxQuotedBytes cut to "...".
+std::string quoted(std::string_view text);
+inline constexpr std::size_t kMaxQuotedBytes = 80;
+
+// `text` without a leading UTF-8 byte order mark (some editors write one).
+std::string_view skip_byte_order_mark(std::string_view text);
 
 // The text of `value` with enough digits to read back exactly (%.17g, shortest form kept).
 std::string format_number(double value);

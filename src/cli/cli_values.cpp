@@ -2,6 +2,8 @@
 
 #include <unistd.h>
 
+#include <ostream>
+
 #include "marionette/model_file.hpp"
 #include "marionette/text.hpp"
 
@@ -27,10 +29,20 @@ Result<Model> load_model_arg(const std::string& value) {
   std::filesystem::path path(value);
   std::error_code ec;
   if (!std::filesystem::exists(path, ec) && !path.has_parent_path() && !path.has_extension()) {
-    const std::filesystem::path bundled = bundled_models_dir() / (value + ".model");
-    if (std::filesystem::exists(bundled, ec)) path = bundled;
+    for (const char* ext : {".model", ".urdf", ".bvh"}) {
+      const std::filesystem::path bundled = bundled_models_dir() / (value + ext);
+      if (std::filesystem::exists(bundled, ec)) {
+        path = bundled;
+        break;
+      }
+    }
   }
   return load_model(path);
+}
+
+void print_notes(const Model& model, std::ostream& err, std::string_view command) {
+  for (const std::string& note : model.notes)
+    err << "marionette " << command << ": note: " << note << '\n';
 }
 
 Result<std::vector<double>> parse_exact_list(std::string_view text, std::size_t count,

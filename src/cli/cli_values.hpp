@@ -2,6 +2,7 @@
 #pragma once
 
 #include <filesystem>
+#include <iosfwd>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -13,8 +14,12 @@
 namespace marionette::cli {
 
 // Loads --model FILE. A bare name without a directory or extension ("arm2") that is not a file is
-// looked up as a bundled model, models/NAME.model.
+// looked up as a bundled model, models/NAME.model (or .urdf, .bvh).
 Result<Model> load_model_arg(const std::string& value);
+
+// Prints the loader's one-line notes (e.g. meshes replaced by capsules) to err, each as
+// "marionette COMMAND: note: ...".
+void print_notes(const Model& model, std::ostream& err, std::string_view command);
 
 // The directory of the bundled models.
 std::filesystem::path bundled_models_dir();

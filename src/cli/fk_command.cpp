@@ -71,6 +71,7 @@ int run(const ParsedArgs& args, std::ostream& out, std::ostream& err) {
     err << "marionette fk: " << model.error() << '\n';
     return kExitBadInput;
   }
+  print_notes(*model, err, "fk");
   const Skeleton& s = model->skeleton;
   Pose pose(s);
   if (const auto q = args.get("q")) {

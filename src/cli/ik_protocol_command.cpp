@@ -44,6 +44,7 @@ double percentile(std::vector<double> v, double p) {
 int run(const ParsedArgs& args, std::ostream& out, std::ostream& err) {
   Result<Model> model = load_model_arg(*args.get("model"));
   if (!model) return bad(err, model.error());
+  print_notes(*model, err, "ik-protocol");
   const Skeleton& s = model->skeleton;
 
   int samples = kDefaultSamples;

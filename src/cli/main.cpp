@@ -1,6 +1,7 @@
 // marionette: one executable, subcommands. Without a subcommand it opens the posing window (when
 // built with the window layer and a display is available).
 #include <cstring>
+#include <filesystem>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -11,9 +12,33 @@ namespace marionette::cli {
 
 Command fk_command();
 Command solve_command();
+Command export_bvh_command();
+Command compare_command();
+Command ik_protocol_command();
+#ifdef MARIONETTE_HAVE_HEADLESS
+// src/headless: offscreen frames (OSMesa)
+Command render_command();
+Command demo_command();
+int render_demo(const std::filesystem::path& path, std::ostream& out, std::ostream& err);
+std::filesystem::path default_demo_path();
+#endif
+#ifdef MARIONETTE_HAVE_WINDOW
+// src/app: the posing window (GLFW)
+Command window_command();
+bool window_available(std::string& why);
+#endif
 
 const std::vector<Command>& all_commands() {
-  static const std::vector<Command> commands = {fk_command(), solve_command()};
+  static const std::vector<Command> commands = {
+#ifdef MARIONETTE_HAVE_WINDOW
+      window_command(),
+#endif
+      fk_command(),      solve_command(),       export_bvh_command(),
+      compare_command(), ik_protocol_command(),
+#ifdef MARIONETTE_HAVE_HEADLESS
+      render_command(),  demo_command(),
+#endif
+  };
   return commands;
 }
 
@@ -27,7 +52,9 @@ namespace {
 std::string main_help() {
   std::string out =
       "Marionette: pose and animate articulated characters with forward and inverse kinematics.\n\n"
-      "usage: marionette [COMMAND] [options]\n\n"
+      "usage: marionette [COMMAND] [options]\n"
+      "Without a command it opens the posing window (options as for 'window'); without a\n"
+      "display it renders the demo instead.\n\n"
       "commands:\n";
   for (const Command& c : all_commands()) {
     out += "  " + c.name + std::string(c.name.size() < 10 ? 10 - c.name.size() : 1, ' ') +
@@ -37,33 +64,49 @@ std::string main_help() {
   return out;
 }
 
+int run_command(const Command& c, const std::vector<std::string>& rest) {
+  for (const std::string& a : rest)
+    if (a == "--help" || a == "-h") {
+      std::cout << command_help(c);
+      return kExitOk;
+    }
+  Result<ParsedArgs> parsed = parse_args(rest, c.options, c.name);
+  if (!parsed) {
+    std::cerr << parsed.error() << '\n';
+    return kExitBadInput;
+  }
+  return c.run(*parsed, std::cout, std::cerr);
+}
+
+// No command: the posing window, or without a display (or without the window layer) the demo.
+int run_default(const std::vector<std::string>& args) {
+#ifdef MARIONETTE_HAVE_WINDOW
+  std::string why;
+  if (window_available(why)) return run_command(window_command(), args);
+#else
+  const std::string why = "built without the posing window (GLFW was not found)";
+  (void)args;
+#endif
+#ifdef MARIONETTE_HAVE_HEADLESS
+  std::cout << "marionette: " << why << ": rendering the demo instead\n";
+  return render_demo(default_demo_path(), std::cout, std::cerr);
+#else
+  std::cerr << "marionette: " << why << ", and built without the headless renderer (OSMesa)\n";
+  return kExitFailure;
+#endif
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   std::vector<std::string> args(argv + 1, argv + argc);
-  if (args.empty()) {
+  if (!args.empty() && (args[0] == "--help" || args[0] == "-h" || args[0] == "help")) {
     std::cout << main_help();
     return kExitOk;
   }
-  if (args[0] == "--help" || args[0] == "-h" || args[0] == "help") {
-    std::cout << main_help();
-    return kExitOk;
-  }
-  for (const Command& c : all_commands()) {
-    if (c.name != args[0]) continue;
-    std::vector<std::string> rest(args.begin() + 1, args.end());
-    for (const std::string& a : rest)
-      if (a == "--help" || a == "-h") {
-        std::cout << command_help(c);
-        return kExitOk;
-      }
-    Result<ParsedArgs> parsed = parse_args(rest, c.options, c.name);
-    if (!parsed) {
-      std::cerr << parsed.error() << '\n';
-      return kExitBadInput;
-    }
-    return c.run(*parsed, std::cout, std::cerr);
-  }
+  if (args.empty() || args[0].rfind("--", 0) == 0) return run_default(args);
+  for (const Command& c : all_commands())
+    if (c.name == args[0]) return run_command(c, {args.begin() + 1, args.end()});
   std::cerr << "marionette: unknown command '" << args[0] << "' (see 'marionette --help')\n";
   return kExitBadInput;
 }

@@ -7,6 +7,7 @@
 #include "command.hpp"
 #include "marionette/dls.hpp"
 #include "marionette/json_writer.hpp"
+#include "marionette/solvers.hpp"
 #include "marionette/text.hpp"
 
 namespace marionette::cli {
@@ -31,6 +32,7 @@ Result<double> positive_option(const ParsedArgs& args, const char* name, double 
 int run(const ParsedArgs& args, std::ostream& out, std::ostream& err) {
   Result<Model> model = load_model_arg(*args.get("model"));
   if (!model) return bad(err, model.error());
+  print_notes(*model, err, "solve");
   const Skeleton& s = model->skeleton;
   const std::size_t n = static_cast<std::size_t>(s.dof_count());
 
@@ -102,15 +104,32 @@ int run(const ParsedArgs& args, std::ostream& out, std::ostream& err) {
     forward_kinematics(s, pose);
   }
 
+  // --solver: another method (solvers.hpp) given the same constraints, settings and weights
+  const std::string solver_name = args.get("solver").value_or("dls");
+  Result<std::unique_ptr<Solver>> other = make_solver(solver_name, s);
+  if (!other) return bad(err, "--solver: " + other.error());
+  if (solver_name != "dls") {
+    if (args.has("rest-pull") || args.has("budget-ms"))
+      return bad(err, "--solver " + solver_name + ": --rest-pull and --budget-ms are dls options");
+    Solver& o = **other;
+    o.settings().damping = settings.damping;
+    o.settings().tolerance = settings.tolerance;
+    o.settings().max_iterations = settings.max_iterations;
+    o.constraints() = solver.constraints();
+    o.weights() = solver.weights();
+    if (const std::string why = o.unsupported(); !why.empty()) return bad(err, "--solver: " + why);
+  }
+
   // the solve itself, timed without loading
   const auto start = std::chrono::steady_clock::now();
-  const SolveResult result = solver.solve(pose);
+  const SolveResult result = solver_name == "dls" ? solver.solve(pose) : (*other)->solve(pose);
   const auto stop = std::chrono::steady_clock::now();
   const double time_us = std::chrono::duration<double, std::micro>(stop - start).count();
 
   if (args.has("json")) {
     JsonWriter j;
     j.begin_object().key("q").numbers(pose.q);
+    j.key("solver").value(solver_name);
     j.key("converged").value(result.converged).key("iterations").value(result.iterations);
     j.key("residual").value(result.residual).key("time_us").value(time_us);
     j.key("attempts").value(result.attempts);
@@ -151,9 +170,9 @@ Command solve_command() {
       "inverse kinematics: solve pins (and the COM's xy) with damped least squares",
       "marionette solve --model FILE --pin LINK:lx,ly,lz=wx,wy,wz [--pin ...] [options] [--json]",
       "Moves the body points lx,ly,lz (in LINK's body frame) to the world targets wx,wy,wz\n"
-      "with damped least squares, from --q0 (default: the rest pose), until every constraint\n"
-      "is within --tol metres or --iterations steps have run. Exit status 0 whether or not it\n"
-      "converged (the output says which); 2 for bad input.",
+      "with damped least squares (or the --solver method), from --q0 (default: the rest pose),\n"
+      "until every constraint is within --tol metres or --iterations steps have run. Exit\n"
+      "status 0 whether or not it converged (the output says which); 2 for bad input.",
       {{"model", "FILE", "model file (.model), or the name of a bundled model (arm2)", false, true},
        {"pin", "LINK:lx,ly,lz=wx,wy,wz", "pin a body point to a world target", true},
        {"orient", "LINK=rx,ry,rz", "also hold LINK's world orientation (a rotation vector)", true},
@@ -161,6 +180,9 @@ Command solve_command() {
        {"rest-pull", "G",
         "pull redundant DOF toward the rest pose, G in [0, 1] per step (default 0)"},
        {"budget-ms", "MS", "time for random restarts when the solve stalls (default 5; 0 = none)"},
+       {"solver", "NAME",
+        "IK method: dls (default), transpose, pinv, sdls, ccd or fabrik (see 'marionette "
+        "compare')"},
        {"damping", "D", "damping delta (default: the model's recommendation)"},
        {"weights", "w1,w2,...", "joint weights, one per DOF (heavier moves less; default 1)"},
        {"q0", "a,b,...", "starting joint values, one per DOF (default: rest pose)"},

@@ -126,7 +126,12 @@ void recentre_rotations(const Skeleton& skeleton, std::vector<double>& q) {
     const JointType t = skeleton.joint_type(i);
     const int k = skeleton.dof_offset(i) + (t == JointType::kFree ? 3 : 0);
     const Vec3 r = recentre_rotation_vector(Vec3(q[k], q[k + 1], q[k + 2]));
-    q[k] = r.x, q[k + 1] = r.y, q[k + 2] = r.z;
+    // the same rotation, but not if it would take a limited component outside its limits (the
+    // limits are on the components, so the longer vector is the only one the limits allow)
+    bool inside = true;
+    for (int c = 0; c < 3; ++c)
+      inside = inside && r[c] >= skeleton.lower(k + c) && r[c] <= skeleton.upper(k + c);
+    if (inside) q[k] = r.x, q[k + 1] = r.y, q[k + 2] = r.z;
   }
 }
 

@@ -7,8 +7,10 @@
 #include <optional>
 #include <sstream>
 
+#include "marionette/bvh.hpp"
 #include "marionette/file_io.hpp"
 #include "marionette/text.hpp"
+#include "marionette/urdf_import.hpp"
 
 namespace marionette {
 namespace {
@@ -42,7 +44,7 @@ bool parse_shape_type(std::string_view text, ShapeType& out) {
 }
 
 std::string in_quotes(std::string_view s) {
-  return "'" + std::string(s) + "'";
+  return quoted(s);
 }
 
 // A joint being read, with the line numbers needed for later errors.
@@ -59,7 +61,8 @@ struct PendingJoint {
 
 class Parser {
  public:
-  Parser(std::string_view text, std::string_view file) : text_(text), file_(file) {}
+  Parser(std::string_view text, std::string_view file)
+      : text_(skip_byte_order_mark(text)), file_(file) {}
 
   Result<Model> run() {
     std::size_t pos = 0;
@@ -72,6 +75,8 @@ class Parser {
       if (end == std::string_view::npos) break;
       pos = end + 1;
     }
+    // errors at the end name the file's last line (not the empty rest after a final newline)
+    if (!text_.empty() && text_.back() == '\n' && line_ > 1) --line_;
     return finish();
   }
 
@@ -93,11 +98,12 @@ class Parser {
   }
   bool number_at(std::size_t i, double& out, bool angle, const char* what) {
     const auto v = angle ? parse_angle(tok_[i]) : parse_number(tok_[i]);
-    if (v) {
+    if (v && within_file_range(*v)) {
       out = *v;
       return true;
     }
-    return fail("expected " + std::string(what) + ", got " + in_quotes(tok_[i]));
+    return fail("expected " + std::string(what) + ", got " + in_quotes(tok_[i]) +
+                (v ? " (numbers in model files are " + std::string(kFileNumberRange) + ")" : ""));
   }
   bool vec3_at(std::size_t i, Vec3& out, bool angle, const char* what) {
     if (i + 3 > tok_.size())
@@ -607,8 +613,11 @@ Result<void> save_model_file(const Model& model, const std::filesystem::path& pa
 Result<Model> load_model(const std::filesystem::path& path) {
   const std::string ext = path.extension().string();
   if (ext == ".model" || ext.empty()) return load_model_file(path);
+  if (ext == ".urdf") return load_urdf_file(path);
+  // BVH: the skeleton, with the file's MOTION as Model::clip (default import options)
+  if (ext == ".bvh" || ext == ".BVH") return load_bvh_file(path);
   return make_error(path.string() + ": unknown model file type " + in_quotes(ext) +
-                    " (expected .model)");
+                    " (expected .model, .urdf or .bvh)");
 }
 
 }  // namespace marionette

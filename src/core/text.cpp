@@ -60,6 +60,10 @@ std::optional<std::vector<double>> parse_number_list(std::string_view text, char
   return out;
 }
 
+bool within_file_range(double value) {
+  return std::abs(value) <= kMaxFileNumber;
+}
+
 std::vector<std::string_view> split_tokens(std::string_view line) {
   std::vector<std::string_view> tokens;
   std::size_t i = 0;
@@ -75,33 +79,77 @@ std::vector<std::string_view> split_tokens(std::string_view line) {
   return tokens;
 }
 
-bool is_valid_utf8(std::string_view text) {
+namespace {
+
+// The length of the valid UTF-8 sequence at text[i], or 0 if there is none.
+std::size_t utf8_sequence_at(std::string_view text, std::size_t i) {
+  const unsigned char c = static_cast<unsigned char>(text[i]);
+  int extra;
+  unsigned min;
+  if (c < 0x80) return 1;
+  if ((c & 0xE0) == 0xC0) {
+    extra = 1, min = 0x80;
+  } else if ((c & 0xF0) == 0xE0) {
+    extra = 2, min = 0x800;
+  } else if ((c & 0xF8) == 0xF0) {
+    extra = 3, min = 0x10000;
+  } else {
+    return 0;
+  }
+  if (i + static_cast<std::size_t>(extra) >= text.size()) return 0;
+  unsigned code = c & (0x3F >> extra);
+  for (int k = 1; k <= extra; ++k) {
+    const unsigned char cc = static_cast<unsigned char>(text[i + k]);
+    if ((cc & 0xC0) != 0x80) return 0;
+    code = (code << 6) | (cc & 0x3F);
+  }
+  if (code < min || code > 0x10FFFF || (code >= 0xD800 && code <= 0xDFFF)) return 0;
+  return static_cast<std::size_t>(extra) + 1;
+}
+
+}  // namespace
+
+std::string quoted(std::string_view text) {
+  std::string out = "'";
   std::size_t i = 0;
   while (i < text.size()) {
+    if (i >= kMaxQuotedBytes) {
+      out += "...";
+      break;
+    }
     const unsigned char c = static_cast<unsigned char>(text[i]);
-    int extra;
-    unsigned min;
-    if (c < 0x80) {
-      ++i;
-      continue;
-    } else if ((c & 0xE0) == 0xC0) {
-      extra = 1, min = 0x80;
-    } else if ((c & 0xF0) == 0xE0) {
-      extra = 2, min = 0x800;
-    } else if ((c & 0xF8) == 0xF0) {
-      extra = 3, min = 0x10000;
+    const std::size_t n = utf8_sequence_at(text, i);
+    if (c == '\n') {
+      out += "\\n";
+    } else if (c == '\r') {
+      out += "\\r";
+    } else if (c == '\t') {
+      out += "\\t";
+    } else if (n == 0 || c < 0x20 || c == 0x7F) {
+      char hex[8];
+      std::snprintf(hex, sizeof hex, "\\x%02x", c);
+      out += hex;
     } else {
-      return false;
+      out.append(text.substr(i, n));
+      i += n;
+      continue;
     }
-    if (i + static_cast<std::size_t>(extra) >= text.size()) return false;
-    unsigned code = c & (0x3F >> extra);
-    for (int k = 1; k <= extra; ++k) {
-      const unsigned char cc = static_cast<unsigned char>(text[i + k]);
-      if ((cc & 0xC0) != 0x80) return false;
-      code = (code << 6) | (cc & 0x3F);
-    }
-    if (code < min || code > 0x10FFFF || (code >= 0xD800 && code <= 0xDFFF)) return false;
-    i += static_cast<std::size_t>(extra) + 1;
+    ++i;
+  }
+  return out + "'";
+}
+
+std::string_view skip_byte_order_mark(std::string_view text) {
+  constexpr std::string_view kBom = "\xEF\xBB\xBF";
+  if (text.substr(0, kBom.size()) == kBom) text.remove_prefix(kBom.size());
+  return text;
+}
+
+bool is_valid_utf8(std::string_view text) {
+  for (std::size_t i = 0; i < text.size();) {
+    const std::size_t n = utf8_sequence_at(text, i);
+    if (n == 0) return false;
+    i += n;
   }
   return true;
 }

@@ -142,7 +142,7 @@ TEST(ModelFile, BundledModelsRoundTripThroughFiles) {
   const std::string dir = test::make_temp_dir("roundtrip");
   for (const std::string& path : test::bundled_model_paths()) {
     SCOPED_TRACE(path);
-    Result<Model> a = load_model_file(path);
+    Result<Model> a = load_model(path);  // .model or .urdf, written back as .model text
     ASSERT_TRUE(a.ok()) << a.error();
     const std::string out = dir + "/" + std::filesystem::path(path).filename().string();
     ASSERT_TRUE(save_model_file(*a, out).ok());
@@ -233,7 +233,7 @@ TEST(ModelFile, LoadErrorsForFiles) {
   EXPECT_EQ(load_model("/nonexistent/x.model").error(),
             "/nonexistent/x.model: cannot open (No such file or directory)");
   EXPECT_EQ(load_model("robot.stl").error(),
-            "robot.stl: unknown model file type '.stl' (expected .model)");
+            "robot.stl: unknown model file type '.stl' (expected .model, .urdf or .bvh)");
 }
 
 TEST(ModelFile, CrLfLineEndingsAreFine) {

@@ -64,6 +64,24 @@ TEST(Walk, HumanoidWalksThreeBodyLengthsWithoutSlidingAndBalanced) {
   walk_three_lengths("humanoid.model", true);
 }
 
+TEST(Walk, BugWalksThreeBodyLengthsWithoutSliding) {
+  walk_three_lengths("bug.model", false);
+}
+
+TEST(Walk, FindsTheBugsSixLegsAsTwoTripods) {
+  const Model m = test::load_bundled("bug.model");
+  const std::vector<WalkLeg> legs = find_legs(m.skeleton);
+  ASSERT_EQ(legs.size(), 6u);
+  // each tripod: one leg on one side's middle, the front and hind legs on the other side
+  int left[2] = {0, 0};
+  for (const WalkLeg& l : legs) {
+    const std::string& name = m.skeleton.link(l.link).name;
+    EXPECT_NE(name.find("tibia"), std::string::npos);
+    if (name.rfind("left", 0) == 0) ++left[l.group];
+  }
+  EXPECT_TRUE((left[0] == 1 && left[1] == 2) || (left[0] == 2 && left[1] == 1));
+}
+
 TEST(Walk, FindsTheHumanoidsFeetAsTwoAlternatingFlatLegs) {
   const Model m = test::load_bundled("humanoid.model");
   const std::vector<WalkLeg> legs = find_legs(m.skeleton);

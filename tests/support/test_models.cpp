@@ -14,13 +14,14 @@ namespace marionette::test {
 std::vector<std::string> bundled_model_paths() {
   std::vector<std::string> paths;
   for (const auto& e : std::filesystem::directory_iterator(models_dir()))
-    if (e.path().extension() == ".model") paths.push_back(e.path().string());
+    if (e.path().extension() == ".model" || e.path().extension() == ".urdf")
+      paths.push_back(e.path().string());
   std::sort(paths.begin(), paths.end());
   return paths;
 }
 
 Model load_bundled(const std::string& file_name) {
-  Result<Model> m = load_model_file(models_dir() + "/" + file_name);
+  Result<Model> m = load_model(models_dir() + "/" + file_name);
   if (!m) {
     std::fprintf(stderr, "cannot load bundled model: %s\n", m.error().c_str());
     std::abort();

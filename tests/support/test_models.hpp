@@ -10,10 +10,11 @@
 
 namespace marionette::test {
 
-// Every models/*.model file, sorted by name.
+// Every models/*.model and models/*.urdf file, sorted by name.
 std::vector<std::string> bundled_model_paths();
 
-// Loads a bundled model by file name ("arm2.model"); aborts the test binary if it fails to load.
+// Loads a bundled model by file name ("arm2.model", "panda_like.urdf"); aborts the test binary if
+// it fails to load.
 Model load_bundled(const std::string& file_name);
 
 // A spatial chain of `links` joints of one type (revolute axes cycle x, y, z, and tilt), with a

@@ -1,0 +1,47 @@
+#include "frame_stats.hpp"
+
+#include <algorithm>
+#include <numeric>
+
+namespace marionette::app {
+namespace {
+
+constexpr double kMilliseconds = 1000.0;  // per second
+
+}  // namespace
+
+void FrameStats::add(double work_seconds, double start_seconds) {
+  if (work_.size() >= kMaxFrames) return;
+  work_.push_back(work_seconds);
+  start_.push_back(start_seconds);
+}
+
+double FrameStats::recent_work_ms() const {
+  if (work_.empty()) return 0.0;
+  const std::size_t n = std::min<std::size_t>(work_.size(), kRecentFrames);
+  return kMilliseconds * std::accumulate(work_.end() - n, work_.end(), 0.0) / n;
+}
+
+double FrameStats::recent_fps() const {
+  const std::size_t n = std::min<std::size_t>(start_.size(), kRecentFrames);
+  if (n < 2) return 0.0;
+  const double span = start_.back() - start_[start_.size() - n];
+  return span > 0.0 ? (n - 1) / span : 0.0;
+}
+
+FrameStats::Summary FrameStats::summary() const {
+  Summary s;
+  if (work_.size() <= static_cast<std::size_t>(kWarmupFrames)) return s;
+  std::vector<double> w(work_.begin() + kWarmupFrames, work_.end());
+  s.frames = static_cast<int>(w.size());
+  s.mean_ms = kMilliseconds * std::accumulate(w.begin(), w.end(), 0.0) / w.size();
+  std::sort(w.begin(), w.end());
+  s.median_ms = kMilliseconds * w[w.size() / 2];
+  s.p95_ms = kMilliseconds * w[std::min(w.size() - 1, w.size() * 95 / 100)];
+  s.max_ms = kMilliseconds * w.back();
+  const double span = start_.back() - start_[kWarmupFrames];
+  if (s.frames > 1 && span > 0.0) s.fps = (s.frames - 1) / span;
+  return s;
+}
+
+}  // namespace marionette::app

@@ -1,0 +1,38 @@
+// Frame timing for the window's panel and its state file: the work time of each frame (input,
+// update, draw, swap; not the wait for the next frame) and the rate frames are shown at.
+#pragma once
+
+#include <vector>
+
+namespace marionette::app {
+
+class FrameStats {
+ public:
+  // Frames in the panel's running average.
+  static constexpr int kRecentFrames = 60;
+  // Frames left out of summary() while the window settles (first frames build shaders, fonts).
+  static constexpr int kWarmupFrames = 10;
+  // Frames kept for summary() at most (about 4.6 hours at 60 fps).
+  static constexpr std::size_t kMaxFrames = 1000000;
+
+  // One frame: its work time and the time it started, seconds.
+  void add(double work_seconds, double start_seconds);
+
+  int frames() const { return static_cast<int>(work_.size()); }
+  // Mean work time over the last kRecentFrames frames, milliseconds (0 before the first frame).
+  double recent_work_ms() const;
+  // Frames per second over the last kRecentFrames frame starts (0 before the second frame).
+  double recent_fps() const;
+
+  struct Summary {
+    int frames = 0;  // frames summarised (after the warm-up)
+    double mean_ms = 0.0, median_ms = 0.0, p95_ms = 0.0, max_ms = 0.0;
+    double fps = 0.0;  // frames shown per second over the summarised frames
+  };
+  Summary summary() const;
+
+ private:
+  std::vector<double> work_, start_;  // seconds
+};
+
+}  // namespace marionette::app

@@ -1,0 +1,124 @@
+// The step shared by the Jacobian methods (transpose, pinv, sdls), for M constraint rows, N DOF
+// (pins, orientation pins and the COM alike: constraints.hpp puts them all in metres):
+//   e_c   = weight_c ClampMag(target_c - current_c, max_target_step)   per constraint c [BK05],
+//           with J's rows of constraint c scaled by weight_c too (weighted least squares)
+//   J'    = J W^(-1/2) over the free DOF (W = diag(w), heavier moves less)
+//   phi   = direction(J', e)                                       the method itself
+//   dtheta = W^(-1/2) phi;  DOFs that would cross a limit are clamped there and locked, e loses
+//            their contribution (e -= J_k dtheta_k), and the others are solved again
+//   dtheta *= min(1, max_joint_step / max_k |dtheta_k|)
+// No error-decrease guard (dls has one): these are the published methods, jitter and all. A step
+// with a non-finite number in it is not applied.
+#include <algorithm>
+#include <cmath>
+
+#include "solver_internal.hpp"
+
+namespace marionette::solvers {
+
+double JacobianMethod::step(Pose& pose) {
+  const int n = skeleton_.dof_count();
+  const int m = constraints_.rows();
+  const std::size_t un = static_cast<std::size_t>(n);
+  const std::size_t um = static_cast<std::size_t>(m);
+  last_joint_step_ = 0.0;
+  if (!unsupported().empty()) return residual(pose);
+
+  // workspace (allocates only when the sizes grow)
+  error_.resize(um);
+  dp_.resize(um);
+  jacobian_.resize(um * un);
+  scaled_.resize(um * un);
+  phi_.resize(un);
+  dtheta_.assign(un, 0.0);
+  q_before_.resize(un);
+  inv_sqrt_w_.resize(un);
+  locked_.assign(un, 0);
+  free_.reserve(un);
+  blocks_.clear();
+  blocks_.reserve(constraints_.pins.size() + constraints_.orientations.size() + 2);
+  const int three_row =
+      static_cast<int>(constraints_.pins.size() + constraints_.orientations.size());
+  for (int r = 0; r < 3 * three_row; r += 3) blocks_.push_back(r);
+  if (constraints_.com.enabled) blocks_.push_back(m - 2);
+  blocks_.push_back(m);
+  if (m == 0 || n == 0) return 0.0;
+
+  // errors, each constraint's clamped to the per-step cap
+  constraint_errors(skeleton_, pose, constraints_, error_.data());
+  const double cap = target_step_cap(settings_, skeleton_);
+  for (std::size_t c = 0; c + 1 < blocks_.size(); ++c) {
+    double norm2 = 0.0;
+    for (int r = blocks_[c]; r < blocks_[c + 1]; ++r) norm2 += error_[r] * error_[r];
+    const double norm = std::sqrt(norm2);
+    const double scale = norm > cap ? cap / norm : 1.0;
+    for (int r = blocks_[c]; r < blocks_[c + 1]; ++r) dp_[r] = error_[r] * scale;
+  }
+  constraint_jacobian(skeleton_, pose, constraints_, com_scratch_, jacobian_.data());
+  for (int k = 0; k < n; ++k) inv_sqrt_w_[k] = 1.0 / std::sqrt(weights_[k]);
+  // constraint weights scale their rows of e and J (weighted least squares)
+  row_weights_.resize(um);
+  if (constraint_row_weights(constraints_, row_weights_.data()))
+    for (int r = 0; r < m; ++r) {
+      dp_[r] *= row_weights_[r];
+      for (int k = 0; k < n; ++k)
+        jacobian_[static_cast<std::size_t>(r) * un + k] *= row_weights_[r];
+    }
+
+  // the method over the free DOF; lock DOFs that would cross a limit and solve again
+  const double* q = pose.q.data();
+  for (;;) {
+    free_.clear();
+    for (int k = 0; k < n; ++k)
+      if (!locked_[k]) free_.push_back(k);
+    if (free_.empty()) break;
+    const int nf = static_cast<int>(free_.size());
+    for (int r = 0; r < m; ++r)
+      for (int i = 0; i < nf; ++i)
+        scaled_[static_cast<std::size_t>(r) * nf + i] =
+            jacobian_[static_cast<std::size_t>(r) * un + free_[i]] * inv_sqrt_w_[free_[i]];
+    if (!direction(scaled_.data(), m, nf, dp_.data(), phi_.data())) {
+      for (int k : free_) dtheta_[k] = 0.0;
+      break;
+    }
+    for (int i = 0; i < nf; ++i) dtheta_[free_[i]] = phi_[i] * inv_sqrt_w_[free_[i]];
+    if (!settings_.respect_limits) break;
+    bool locked_any = false;
+    for (int k : free_) {
+      const double wanted = q[k] + dtheta_[k];
+      const double allowed = std::clamp(wanted, skeleton_.lower(k), skeleton_.upper(k));
+      if (allowed == wanted) continue;
+      locked_[k] = 1;
+      locked_any = true;
+      dtheta_[k] = allowed - q[k];
+      for (int r = 0; r < m; ++r)
+        dp_[r] -= jacobian_[static_cast<std::size_t>(r) * un + k] * dtheta_[k];
+    }
+    if (!locked_any) break;
+  }
+
+  // the per-DOF cap; nothing non-finite gets through
+  const double max_step =
+      settings_.max_joint_step > 0.0 ? settings_.max_joint_step : default_max_joint_step();
+  double biggest = 0.0;
+  bool finite = true;
+  for (int k = 0; k < n; ++k) {
+    finite = finite && std::isfinite(dtheta_[k]);
+    biggest = std::max(biggest, std::abs(dtheta_[k]));
+  }
+  if (!finite) return max_constraint_error(constraints_, error_.data());
+  const double scale = max_step > 0.0 && biggest > max_step ? max_step / biggest : 1.0;
+
+  // apply and redo forward kinematics
+  std::copy(pose.q.begin(), pose.q.end(), q_before_.begin());
+  for (int k = 0; k < n; ++k) pose.q[k] += dtheta_[k] * scale;
+  if (settings_.respect_limits) clamp_to_limits(skeleton_, pose.q);
+  recentre_rotations(skeleton_, pose.q);
+  forward_kinematics(skeleton_, pose);
+  for (int k = 0; k < n; ++k)
+    last_joint_step_ = std::max(last_joint_step_, std::abs(pose.q[k] - q_before_[k]));
+  constraint_errors(skeleton_, pose, constraints_, error_.data());
+  return max_constraint_error(constraints_, error_.data());
+}
+
+}  // namespace marionette::solvers

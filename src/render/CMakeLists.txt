@@ -1,0 +1,40 @@
+# marionette_render: OpenGL 3.3 core drawing of a posed character, and the Dear ImGui panel.
+# No GLFW, no OSMesa: the app and headless layers make a context current and call it.
+
+# the shaders, embedded at build time (see shader_sources.hpp for why)
+file(GLOB marionette_shader_files CONFIGURE_DEPENDS
+  ${PROJECT_SOURCE_DIR}/shaders/*.vert ${PROJECT_SOURCE_DIR}/shaders/*.frag)
+add_custom_command(
+  OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/shader_sources.cpp
+  COMMAND ${CMAKE_COMMAND} -DSHADER_DIR=${PROJECT_SOURCE_DIR}/shaders
+          -DOUT=${CMAKE_CURRENT_BINARY_DIR}/shader_sources.cpp
+          -P ${PROJECT_SOURCE_DIR}/cmake/EmbedShaders.cmake
+  DEPENDS ${marionette_shader_files} ${PROJECT_SOURCE_DIR}/cmake/EmbedShaders.cmake
+  COMMENT "Embedding shaders/"
+  VERBATIM)
+
+# Dear ImGui's OpenGL 3 backend, built against glad; third-party code, so without our warnings
+add_library(marionette_imgui_gl STATIC imgui_opengl3_backend.cpp)
+target_compile_definitions(marionette_imgui_gl PRIVATE IMGUI_IMPL_OPENGL_LOADER_CUSTOM
+  IMGUI_OPENGL3_BACKEND_SOURCE="${MARIONETTE_IMGUI_BACKENDS}/imgui_impl_opengl3.cpp")
+target_include_directories(marionette_imgui_gl PRIVATE ${IMGUI_INCLUDEDIR}/backends)
+target_link_libraries(marionette_imgui_gl PUBLIC marionette_glad PkgConfig::IMGUI)
+
+add_library(marionette_render STATIC
+  gl.cpp
+  image.cpp
+  imgui_setup.cpp
+  mesh.cpp
+  panel.cpp
+  renderer.cpp
+  shader.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/shader_sources.cpp
+)
+target_include_directories(marionette_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
+  ${IMGUI_INCLUDEDIR}/backends)
+# GL errors are checked (GL_CHECK, KHR_debug) in Debug and RelWithDebInfo builds
+target_compile_definitions(marionette_render PUBLIC
+  $<$<CONFIG:Debug,RelWithDebInfo>:MARIONETTE_GL_CHECK>)
+target_link_libraries(marionette_render
+  PUBLIC marionette_core marionette_glad marionette_imgui_gl PkgConfig::IMGUI PkgConfig::STB
+  PRIVATE marionette_warnings)

@@ -1,0 +1,44 @@
+#include "imgui_setup.hpp"
+
+#include <imgui_impl_opengl3.h>
+
+namespace marionette::render {
+
+ImGuiContext* create_imgui_context() {
+  ImGuiContext* context = ImGui::CreateContext();
+  ImGuiIO& io = ImGui::GetIO();
+  io.IniFilename = nullptr;  // no imgui.ini in the user's directory
+  io.LogFilename = nullptr;
+  ImGui::StyleColorsDark();
+  ImGuiStyle& style = ImGui::GetStyle();
+  style.WindowRounding = 6.0f;
+  style.FrameRounding = 3.0f;
+  style.GrabRounding = 3.0f;
+  style.WindowBorderSize = 0.0f;
+  style.WindowPadding = ImVec2(10, 8);
+  style.ItemSpacing = ImVec2(8, 5);
+  style.Colors[ImGuiCol_WindowBg] = ImVec4(0.07f, 0.08f, 0.10f, 0.80f);
+  style.Colors[ImGuiCol_FrameBg] = ImVec4(0.20f, 0.22f, 0.27f, 0.90f);
+  style.Colors[ImGuiCol_SliderGrab] = ImVec4(0.95f, 0.70f, 0.25f, 1.0f);
+  style.Colors[ImGuiCol_SliderGrabActive] = ImVec4(1.0f, 0.83f, 0.26f, 1.0f);
+  style.Colors[ImGuiCol_CheckMark] = ImVec4(1.0f, 0.83f, 0.26f, 1.0f);
+  return context;
+}
+
+bool init_imgui_gl() {
+  return ImGui_ImplOpenGL3_Init("#version 330 core");
+}
+
+void shutdown_imgui_gl() {
+  ImGui_ImplOpenGL3_Shutdown();
+}
+
+void new_imgui_gl_frame() {
+  ImGui_ImplOpenGL3_NewFrame();
+}
+
+void draw_imgui_gl() {
+  ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+}
+
+}  // namespace marionette::render

@@ -1,0 +1,21 @@
+// The posing window's panel (Dear ImGui): the character, the mode, damping delta, pins, frame
+// time, the number keys' characters, messages, and the keys. Built between ImGui::NewFrame() and
+// ImGui::Render(); its sliders and checkbox change the session directly.
+#pragma once
+
+#include "marionette/posing_session.hpp"
+
+namespace marionette::render {
+
+struct PanelStats {
+  bool measured = false;  // false: no frame time to show (a single headless frame)
+  double frame_ms = 0.0;  // mean work time per frame (input, update, draw), milliseconds
+  double fps = 0.0;       // frames shown per second
+};
+
+// The one-line key reference shown at the bottom of the panel.
+extern const char* const kKeyHelp;
+
+void build_panel(PosingSession& session, const PanelStats& stats);
+
+}  // namespace marionette::render

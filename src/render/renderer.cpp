@@ -1,0 +1,671 @@
+#include "renderer.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <glm/gtc/type_ptr.hpp>
+#include <glm/mat3x3.hpp>
+#include <glm/mat4x4.hpp>
+#include <glm/vec4.hpp>
+
+#include "gl.hpp"
+#include "mesh.hpp"
+#include "shader.hpp"
+
+namespace marionette::render {
+namespace {
+
+// --- look (colours are sRGB) ---
+const glm::vec3 kBackgroundTop(0.45, 0.49, 0.55);
+const glm::vec3 kBackgroundBottom(0.16, 0.17, 0.20);
+const glm::vec3 kFloorColor(0.27, 0.285, 0.31);
+const glm::vec3 kGridColor(0.60, 0.63, 0.68);
+// The shadow on the floor: the shapes flattened onto z = 0 along four light directions spread over
+// a small disc (radius in units of the light's height), one per channel of a small texture, which
+// the floor samples (bilinear) and averages: a soft penumbra that widens away from contact, at a
+// fill cost of a few thousand texels instead of the screen.
+constexpr int kShadowMapSize = 256;  // texels per side
+constexpr int kShadowPasses = 4;     // one per RGBA channel
+constexpr double kShadowSpread = 0.10;
+constexpr float kShadowOpacity = 0.34f;
+constexpr float kBlobStrength = 0.35f;  // darkening of the soft contact shadow at its centre
+// the floor extends this many characteristic lengths from the root, then fades out
+constexpr double kFloorHalfSize = 3.0;
+
+// --- tessellation of the unit primitives: llvmpipe's cost is mostly triangles, so shapes that
+// look small get a coarse mesh, and shadows (flattened and blurred) always do ---
+constexpr int kFineSlices = 36;
+constexpr int kCoarseSlices = 12;
+constexpr double kFineAbovePixels = 22.0;  // projected radius from which a shape gets fine meshes
+
+// --- markers, pixels ---
+constexpr float kJointRadius = 3.5f;
+constexpr float kJointRing = 1.6f;  // ring thickness
+constexpr float kPinPointRadius = 5.0f;
+constexpr float kTargetRadius = 7.5f;
+constexpr float kTargetRing = 2.4f;
+constexpr float kHotGrowth = 2.5f;  // a hovered or dragged pin's markers grow by this
+constexpr float kComRadius = 7.0f;
+constexpr float kLineHalfWidth = 0.9f;
+constexpr float kOutline = 1.2f;
+constexpr float kAntialiasMargin = 1.5f;  // quads reach this far beyond a shape's edge
+constexpr float kMarkerBias = 5.0f;       // markers are depth-tested this much nearer the eye
+constexpr float kHiddenAlpha = 0.35f;     // opacity of the parts of markers behind surfaces
+// a pin's line is drawn once this many pixels of it show between its two markers
+constexpr double kLineMinPixels = 1.0;
+
+const glm::vec4 kJointColor(0.96, 0.96, 0.94, 0.85);
+const glm::vec4 kPinPointColor(0.94, 0.27, 0.22, 1.0);
+const glm::vec4 kTargetColor(1.0, 0.83, 0.26, 1.0);
+const glm::vec4 kPinLineColor(1.0, 0.90, 0.60, 0.85);
+const glm::vec4 kComColor(0.97, 0.97, 0.97, 1.0);
+const glm::vec4 kComLineColor(0.97, 0.97, 0.97, 0.45);
+
+enum MarkerKind { kDisc = 0, kLine = 1, kComSymbol = 2 };
+
+struct OverlayVertex {
+  float pixel[2];
+  float local[2];
+  float depth;
+  float color[4];
+  float shape[4];  // radius (half width for lines), ring thickness, outline, kind
+};
+
+glm::mat4 to_float(const Mat4& m) {
+  return glm::mat4(m);
+}
+
+// Appends the two triangles of a quad around a marker at `pixel`.
+void add_marker(std::vector<OverlayVertex>& out, const Vec2& pixel, float depth,
+                const glm::vec4& color, float radius, float ring, int kind) {
+  const float e = radius + 0.5f * ring + kOutline + kAntialiasMargin;
+  const float corners[6][2] = {{-e, -e}, {e, -e}, {e, e}, {-e, -e}, {e, e}, {-e, e}};
+  for (const auto& c : corners)
+    out.push_back({{static_cast<float>(pixel.x) + c[0], static_cast<float>(pixel.y) + c[1]},
+                   {c[0], c[1]},
+                   depth,
+                   {color.r, color.g, color.b, color.a},
+                   {radius, ring, kOutline, static_cast<float>(kind)}});
+}
+
+// Appends a line from a to b (pixels), its depth interpolated between da and db.
+void add_line(std::vector<OverlayVertex>& out, const Vec2& a, const Vec2& b, float da, float db,
+              const glm::vec4& color) {
+  const Vec2 d = b - a;
+  const double length = glm::length(d);
+  if (length < 1e-9) return;
+  const Vec2 n = Vec2(-d.y, d.x) / length;
+  const float e = kLineHalfWidth + kOutline + kAntialiasMargin;
+  const Vec2 p[4] = {a - n * double(e), a + n * double(e), b + n * double(e), b - n * double(e)};
+  const float across[4] = {-e, e, e, -e};
+  const float depth[4] = {da, da, db, db};
+  for (int k : {0, 1, 2, 0, 2, 3})
+    out.push_back({{static_cast<float>(p[k].x), static_cast<float>(p[k].y)},
+                   {0.0f, across[k]},
+                   depth[k],
+                   {color.r, color.g, color.b, color.a},
+                   {kLineHalfWidth, 0.0f, kOutline, static_cast<float>(kLine)}});
+}
+
+// 10^k nearest below x: the grid's major spacing for a character of size x.
+double decade_below(double x) {
+  return std::pow(10.0, std::floor(std::log10(std::max(x, 1e-6))));
+}
+
+}  // namespace
+
+struct Renderer::Impl {
+  Program mesh, background, floor, floor_shadow, shadow, overlay, composite;
+  // a primitive's meshes at both levels of detail
+  struct Level {
+    Mesh sphere, cylinder, tube;
+  };
+  Level fine, coarse;
+  Mesh cube, floor_quad;
+  GLuint empty_vao = 0, overlay_vao = 0, overlay_vbo = 0;
+  // offscreen targets, viewport sized: the environment (background and floor, single-sampled,
+  // kept while the camera stays), the character (multisampled colour and depth), and the
+  // character resolved to one sample (a texture, composited over the environment)
+  GLuint env_fbo = 0, env_color = 0;
+  GLuint scene_fbo = 0, scene_color = 0, scene_depth = 0;
+  GLuint resolve_fbo = 0, resolve_texture = 0;
+  GLuint shadow_fbo = 0, shadow_map = 0;
+  int width = 0, height = 0;
+  int max_samples = 0;
+  int samples = 0;
+  std::vector<OverlayVertex> tested, on_top;  // overlay vertices, rebuilt per frame
+
+  // what the environment in env_fbo was drawn for
+  struct EnvironmentKey {
+    double camera[8] = {};
+    int viewport[2] = {};
+    double floor[3] = {};  // root x, root y, characteristic length; all 0 without a character
+    bool operator==(const EnvironmentKey&) const = default;
+  };
+  EnvironmentKey env_key;
+  bool env_valid = false;
+
+  ~Impl() {
+    release_targets();
+    if (empty_vao) glDeleteVertexArrays(1, &empty_vao);
+    if (overlay_vao) glDeleteVertexArrays(1, &overlay_vao);
+    if (overlay_vbo) glDeleteBuffers(1, &overlay_vbo);
+    if (shadow_fbo) glDeleteFramebuffers(1, &shadow_fbo);
+    if (shadow_map) glDeleteTextures(1, &shadow_map);
+  }
+
+  void release_targets() {
+    const GLuint fbos[3] = {env_fbo, scene_fbo, resolve_fbo};
+    for (GLuint f : fbos)
+      if (f) glDeleteFramebuffers(1, &f);
+    const GLuint rbs[3] = {env_color, scene_color, scene_depth};
+    for (GLuint rb : rbs)
+      if (rb) glDeleteRenderbuffers(1, &rb);
+    if (resolve_texture) glDeleteTextures(1, &resolve_texture);
+    env_fbo = scene_fbo = resolve_fbo = env_color = scene_color = scene_depth = 0;
+    resolve_texture = 0;
+    width = height = 0;
+    env_valid = false;
+  }
+
+  static GLuint color_renderbuffer(int samples, GLenum format, int w, int h) {
+    GLuint rb = 0;
+    GL_CHECK(glGenRenderbuffers(1, &rb));
+    GL_CHECK(glBindRenderbuffer(GL_RENDERBUFFER, rb));
+    GL_CHECK(glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, format, w, h));
+    return rb;
+  }
+
+  // (Re)creates the offscreen targets for a size; falls back to no MSAA if the multisampled
+  // framebuffer is incomplete. False if even that fails.
+  bool ensure_targets(int w, int h) {
+    if (w == width && h == height && scene_fbo) return true;
+    release_targets();
+    for (int s : {std::min(kWantedSamples, max_samples), 0}) {
+      GL_CHECK(glGenFramebuffers(1, &scene_fbo));
+      GL_CHECK(glBindFramebuffer(GL_FRAMEBUFFER, scene_fbo));
+      scene_color = color_renderbuffer(s, GL_RGBA8, w, h);
+      GL_CHECK(glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER,
+                                         scene_color));
+      scene_depth = color_renderbuffer(s, GL_DEPTH_COMPONENT24, w, h);
+      GL_CHECK(glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER,
+                                         scene_depth));
+      if (glCheckFramebufferStatus(GL_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE) {
+        samples = s;
+        break;
+      }
+      release_targets();
+    }
+    if (!scene_fbo) return false;
+
+    GL_CHECK(glGenFramebuffers(1, &env_fbo));
+    GL_CHECK(glBindFramebuffer(GL_FRAMEBUFFER, env_fbo));
+    env_color = color_renderbuffer(0, GL_RGBA8, w, h);
+    GL_CHECK(glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER,
+                                       env_color));
+    GL_CHECK(glGenFramebuffers(1, &resolve_fbo));
+    GL_CHECK(glBindFramebuffer(GL_FRAMEBUFFER, resolve_fbo));
+    GL_CHECK(glGenTextures(1, &resolve_texture));
+    GL_CHECK(glBindTexture(GL_TEXTURE_2D, resolve_texture));
+    GL_CHECK(glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, w, h, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr));
+    GL_CHECK(glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST));
+    GL_CHECK(glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST));
+    GL_CHECK(glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D,
+                                    resolve_texture, 0));
+    GL_CHECK(glBindTexture(GL_TEXTURE_2D, 0));
+    width = w;
+    height = h;
+    return true;
+  }
+
+  // Draws every shape of every link with `program` bound; lit shapes get colour, highlight and a
+  // level of detail by their size on screen, shadows the coarse meshes.
+  void draw_shapes(const Scene& scene, const Program& program, bool lit) const {
+    const GLint world_loc = program.uniform("u_world_from_mesh");
+    const GLint normal_loc = lit ? program.uniform("u_normal_matrix") : -1;
+    const GLint color_loc = lit ? program.uniform("u_color") : -1;
+    const GLint highlight_loc = lit ? program.uniform("u_highlight") : -1;
+    const Skeleton& s = *scene.skeleton;
+    auto draw = [&](const Mesh& m, const Mat4& world_from_shape, const Vec3& offset,
+                    const Vec3& scale) {
+      Mat4 world_from_mesh = world_from_shape;
+      world_from_mesh[3] = world_from_shape * glm::dvec4(offset, 1.0);
+      for (int c = 0; c < 3; ++c) world_from_mesh[c] *= scale[c];
+      const glm::mat4 w = to_float(world_from_mesh);
+      GL_CHECK(glUniformMatrix4fv(world_loc, 1, GL_FALSE, glm::value_ptr(w)));
+      if (lit) {
+        // inverse transpose of R S is R S^-1 for a rotation R and a scale S
+        glm::dmat3 n(world_from_shape);
+        for (int c = 0; c < 3; ++c) n[c] /= scale[c];
+        const glm::mat3 nf(n);
+        GL_CHECK(glUniformMatrix3fv(normal_loc, 1, GL_FALSE, glm::value_ptr(nf)));
+      }
+      m.draw();
+    };
+    for (int i = 0; i < s.link_count(); ++i) {
+      if (lit) GL_CHECK(glUniform1f(highlight_loc, i == scene.highlight_link ? 1.0f : 0.0f));
+      for (const Shape& shape : s.link(i).shapes) {
+        const Rigid placed = scene.pose->world_from_body[i] * shape.body_from_shape;
+        const Mat4 world_from_shape = placed.to_mat4();
+        const Vec3& h = shape.half_size;
+        const Level* level = &coarse;
+        if (lit) {
+          const double depth = dot(placed.translation - scene.camera.eye(), scene.camera.forward());
+          const double radius = std::max({h.x, h.y, shape.type == ShapeType::kCapsule ? 0.0 : h.z});
+          if (depth <= 0.0 ||
+              radius > kFineAbovePixels * world_per_pixel(scene.camera, scene.viewport, depth))
+            level = &fine;
+        }
+        if (lit) {
+          const glm::vec3 c(shape.color);
+          GL_CHECK(glUniform3f(color_loc, c.r, c.g, c.b));
+        }
+        switch (shape.type) {
+          case ShapeType::kBox:
+            draw(cube, world_from_shape, Vec3(0.0), h);
+            break;
+          case ShapeType::kSphere:
+          case ShapeType::kEllipsoid:
+            draw(level->sphere, world_from_shape, Vec3(0.0), h);
+            break;
+          case ShapeType::kCylinder:
+            draw(level->cylinder, world_from_shape, Vec3(0.0), h);
+            break;
+          case ShapeType::kCapsule:
+            if (h.z > 0.0) draw(level->tube, world_from_shape, Vec3(0.0), h);
+            draw(level->sphere, world_from_shape, {0, 0, h.z}, Vec3(h.x));
+            if (h.z > 0.0) draw(level->sphere, world_from_shape, {0, 0, -h.z}, Vec3(h.x));
+            break;
+        }
+      }
+    }
+  }
+
+  // Builds the marker quads: joints, pins, centre of mass.
+  void build_overlay(const Scene& scene, const glm::dmat4& view_projection) {
+    tested.clear();
+    on_top.clear();
+    const OrbitCamera& cam = scene.camera;
+    // normalised device depth of a point, moved toward the eye by kMarkerBias pixels
+    auto depth_of = [&](const Vec3& p) {
+      const Projection proj = world_to_pixel(cam, scene.viewport, p);
+      const double bias = kMarkerBias * world_per_pixel(cam, scene.viewport, proj.depth);
+      const glm::dvec4 clip = view_projection * glm::dvec4(p - bias * cam.forward(), 1.0);
+      return static_cast<float>(std::clamp(clip.z / clip.w, -1.0, 1.0));
+    };
+    const Skeleton& s = *scene.skeleton;
+    const Pose& pose = *scene.pose;
+    if (scene.show_joints) {
+      for (int i = 0; i < s.joint_count(); ++i) {
+        if (s.joint_type(i) == JointType::kFixed) continue;
+        const Projection p =
+            world_to_pixel(cam, scene.viewport, pose.world_from_body[i].translation);
+        if (p.in_front)
+          add_marker(on_top, p.pixel, -1.0f, kJointColor, kJointRadius, kJointRing, kDisc);
+      }
+    }
+    if (scene.show_pins) {
+      for (int i = 0; i < static_cast<int>(scene.pins.size()); ++i) {
+        const Pin& pin = scene.pins[i];
+        if (pin.link < 0 || pin.link >= s.link_count()) continue;
+        const Vec3 reached = point_world(pose, pin.link, pin.p_body);
+        const Projection a = world_to_pixel(cam, scene.viewport, reached);
+        const Projection b = world_to_pixel(cam, scene.viewport, pin.target);
+        if (!a.in_front || !b.in_front) continue;
+        const float grow = i == scene.hot_pin ? kHotGrowth : 0.0f;
+        const float da = depth_of(reached), db = depth_of(pin.target);
+        // the line runs between the two markers' edges
+        const Vec2 along = b.pixel - a.pixel;
+        const double length = glm::length(along);
+        const double from = kPinPointRadius + grow, to = kTargetRadius + grow;
+        if (length > kLineMinPixels + from + to)
+          add_line(tested, a.pixel + along * (from / length), b.pixel - along * (to / length), da,
+                   db, kPinLineColor);
+        add_marker(tested, b.pixel, db, kTargetColor, kTargetRadius + grow, kTargetRing, kDisc);
+        add_marker(tested, a.pixel, da, kPinPointColor, kPinPointRadius + grow, 0.0f, kDisc);
+      }
+    }
+    if (scene.show_com) {
+      const Vec3 com = center_of_mass(s, pose);
+      const Vec3 floor_point(com.x, com.y, 0.0);
+      const Projection c = world_to_pixel(cam, scene.viewport, com);
+      const Projection f = world_to_pixel(cam, scene.viewport, floor_point);
+      if (c.in_front && f.in_front) {
+        add_line(tested, c.pixel, f.pixel, depth_of(com), depth_of(floor_point), kComLineColor);
+        add_marker(tested, f.pixel, depth_of(floor_point), kComColor, 3.0f, 1.5f, kDisc);
+      }
+      if (c.in_front) add_marker(on_top, c.pixel, -1.0f, kComColor, kComRadius, 0.0f, kComSymbol);
+    }
+  }
+
+  void draw_overlay_list(const std::vector<OverlayVertex>& list) const {
+    if (list.empty()) return;
+    GL_CHECK(glBindBuffer(GL_ARRAY_BUFFER, overlay_vbo));
+    GL_CHECK(glBufferData(GL_ARRAY_BUFFER,
+                          static_cast<GLsizeiptr>(list.size() * sizeof(OverlayVertex)), list.data(),
+                          GL_STREAM_DRAW));
+    GL_CHECK(glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(list.size())));
+  }
+};
+
+Renderer::Renderer(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+Renderer::~Renderer() = default;
+
+int Renderer::samples() const {
+  return impl_->samples;
+}
+
+Result<std::unique_ptr<Renderer>> Renderer::create() {
+  auto impl = std::make_unique<Impl>();
+  struct Build {
+    Program* program;
+    const char* name;
+  };
+  for (const Build& b : {Build{&impl->mesh, "mesh"}, Build{&impl->background, "background"},
+                         Build{&impl->floor, "floor"}, Build{&impl->floor_shadow, "floor_shadow"},
+                         Build{&impl->shadow, "shadow"}, Build{&impl->overlay, "overlay"},
+                         Build{&impl->composite, "composite"}}) {
+    const std::string name(b.name);
+    Result<Program> p = Program::build(name + ".vert", name + ".frag");
+    if (!p) return make_error(p.error());
+    *b.program = std::move(p).value();
+  }
+  impl->cube = Mesh(make_cube());
+  for (auto [level, slices] :
+       {std::pair{&impl->fine, kFineSlices}, {&impl->coarse, kCoarseSlices}}) {
+    level->sphere = Mesh(make_sphere(slices, slices / 2));
+    level->cylinder = Mesh(make_cylinder(slices, true));
+    level->tube = Mesh(make_cylinder(slices, false));
+  }
+  MeshData quad;
+  quad.vertices = {-1, -1, 0, 0, 0, 1, 1, -1, 0, 0, 0, 1, 1, 1, 0, 0, 0, 1, -1, 1, 0, 0, 0, 1};
+  quad.indices = {0, 1, 2, 0, 2, 3};
+  impl->floor_quad = Mesh(quad);
+
+  GL_CHECK(glGenVertexArrays(1, &impl->empty_vao));
+  GL_CHECK(glGenVertexArrays(1, &impl->overlay_vao));
+  GL_CHECK(glGenBuffers(1, &impl->overlay_vbo));
+  GL_CHECK(glBindVertexArray(impl->overlay_vao));
+  GL_CHECK(glBindBuffer(GL_ARRAY_BUFFER, impl->overlay_vbo));
+  const GLsizei stride = sizeof(OverlayVertex);
+  const struct {
+    GLuint location;
+    GLint size;
+    std::size_t offset;
+  } attributes[] = {{0, 2, offsetof(OverlayVertex, pixel)},
+                    {1, 2, offsetof(OverlayVertex, local)},
+                    {2, 1, offsetof(OverlayVertex, depth)},
+                    {3, 4, offsetof(OverlayVertex, color)},
+                    {4, 4, offsetof(OverlayVertex, shape)}};
+  for (const auto& a : attributes) {
+    GL_CHECK(glEnableVertexAttribArray(a.location));
+    GL_CHECK(glVertexAttribPointer(a.location, a.size, GL_FLOAT, GL_FALSE, stride,
+                                   reinterpret_cast<const void*>(a.offset)));
+  }
+  GL_CHECK(glBindVertexArray(0));
+  GL_CHECK(glGetIntegerv(GL_MAX_SAMPLES, &impl->max_samples));
+
+  GL_CHECK(glGenTextures(1, &impl->shadow_map));
+  GL_CHECK(glBindTexture(GL_TEXTURE_2D, impl->shadow_map));
+  GL_CHECK(glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, kShadowMapSize, kShadowMapSize, 0, GL_RGBA,
+                        GL_UNSIGNED_BYTE, nullptr));
+  GL_CHECK(glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR));
+  GL_CHECK(glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR));
+  GL_CHECK(glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE));
+  GL_CHECK(glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE));
+  GL_CHECK(glBindTexture(GL_TEXTURE_2D, 0));
+  GL_CHECK(glGenFramebuffers(1, &impl->shadow_fbo));
+  GL_CHECK(glBindFramebuffer(GL_FRAMEBUFFER, impl->shadow_fbo));
+  GL_CHECK(glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D,
+                                  impl->shadow_map, 0));
+  if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+    return make_error("OpenGL: the shadow map framebuffer is incomplete");
+  GL_CHECK(glBindFramebuffer(GL_FRAMEBUFFER, 0));
+  return std::unique_ptr<Renderer>(new Renderer(std::move(impl)));
+}
+
+// A frame: the environment (background, floor) from its cache or drawn anew, the character's
+// shadow multiplied onto the floor, then the character and its markers, multisampled, in the
+// screen rectangle they cover, resolved and composited over the environment. Full-screen passes
+// are what a software rasteriser pays for (with MSAA several times over), so only the small
+// rectangle around the character is multisampled, and the large floor is drawn again only when
+// the camera moves.
+void Renderer::draw(const Scene& scene, unsigned target_framebuffer) {
+  Impl& r = *impl_;
+  const int w = std::max(scene.viewport.width, 1), h = std::max(scene.viewport.height, 1);
+  if (!r.ensure_targets(w, h)) return;
+  const bool posed = scene.skeleton && scene.pose;
+  const OrbitCamera& cam = scene.camera;
+  const glm::dmat4 vp = projection_matrix(cam, scene.viewport) * view_matrix(cam);
+  const glm::mat4 vpf = to_float(vp);
+  // lights follow the camera: the key from above, behind and left of the viewer, the fill from
+  // the right; the shadow's light is the key's, steepened (its xy offset per metre of height)
+  const Vec3 f = cam.forward(), right = cam.right(), up(0, 0, 1);
+  const Vec3 key = glm::normalize(-0.5 * right - 0.6 * f + 0.9 * up);
+  const Vec3 fill = glm::normalize(0.85 * right - 0.3 * f - 0.2 * up);
+  const Vec3 shadow_slope = Vec3(0.35 * key.x, 0.35 * key.y, 0.0);
+  const double size = posed ? scene.skeleton->characteristic_length() : 1.0;
+  const Vec3 root = posed ? scene.skeleton->center(0) : Vec3(0.0);
+  GL_CHECK(glDisable(GL_SCISSOR_TEST));
+  GL_CHECK(glDisable(GL_STENCIL_TEST));
+  GL_CHECK(glDisable(GL_CULL_FACE));
+  GL_CHECK(glDisable(GL_BLEND));
+  GL_CHECK(glDisable(GL_DEPTH_TEST));
+  GL_CHECK(glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE));
+  GL_CHECK(glDepthMask(GL_TRUE));
+
+  // the environment: background gradient and floor grid, drawn only when the view changed
+  Impl::EnvironmentKey env_key{
+      {cam.yaw, cam.pitch, cam.distance, cam.target.x, cam.target.y, cam.target.z, cam.fov_y, 0.0},
+      {w, h},
+      {posed ? root.x : 0.0, posed ? root.y : 0.0, posed ? size : 0.0}};
+  if (!r.env_valid || !(env_key == r.env_key)) {
+    GL_CHECK(glBindFramebuffer(GL_FRAMEBUFFER, r.env_fbo));
+    GL_CHECK(glViewport(0, 0, w, h));
+    GL_CHECK(glUseProgram(r.background.id()));
+    GL_CHECK(glUniform3fv(r.background.uniform("u_top"), 1, glm::value_ptr(kBackgroundTop)));
+    GL_CHECK(glUniform3fv(r.background.uniform("u_bottom"), 1, glm::value_ptr(kBackgroundBottom)));
+    GL_CHECK(glBindVertexArray(r.empty_vao));
+    GL_CHECK(glDrawArrays(GL_TRIANGLES, 0, 3));
+    if (posed) {
+      const Program& fl = r.floor;
+      GL_CHECK(glUseProgram(fl.id()));
+      GL_CHECK(
+          glUniformMatrix4fv(fl.uniform("u_view_projection"), 1, GL_FALSE, glm::value_ptr(vpf)));
+      GL_CHECK(glUniform2f(fl.uniform("u_viewport"), float(w), float(h)));
+      GL_CHECK(glUniform3fv(fl.uniform("u_top"), 1, glm::value_ptr(kBackgroundTop)));
+      GL_CHECK(glUniform3fv(fl.uniform("u_bottom"), 1, glm::value_ptr(kBackgroundBottom)));
+      GL_CHECK(glUniform2f(fl.uniform("u_center"), float(root.x), float(root.y)));
+      GL_CHECK(glUniform1f(fl.uniform("u_half_size"), float(kFloorHalfSize * size)));
+      GL_CHECK(glUniform1f(fl.uniform("u_minor"), float(decade_below(size) / 10.0)));
+      GL_CHECK(glUniform3fv(fl.uniform("u_floor_color"), 1, glm::value_ptr(kFloorColor)));
+      GL_CHECK(glUniform3fv(fl.uniform("u_line_color"), 1, glm::value_ptr(kGridColor)));
+      r.floor_quad.draw();
+    }
+    r.env_key = env_key;
+    r.env_valid = true;
+  }
+  GL_CHECK(glBindFramebuffer(GL_READ_FRAMEBUFFER, r.env_fbo));
+  GL_CHECK(glBindFramebuffer(GL_DRAW_FRAMEBUFFER, target_framebuffer));
+  GL_CHECK(glBlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST));
+
+  if (posed) {
+    // the shadow map: the shapes flattened from four light directions, on a square of floor
+    // around the character and where its shadow falls
+    const Aabb bounds = posed_bounds(*scene.skeleton, *scene.pose);
+    const Vec3 c = bounds.center();
+    const Vec3 half = 0.5 * (bounds.hi - bounds.lo);
+    const double reach = std::max(bounds.hi.z, 0.0) * (glm::length(shadow_slope) + kShadowSpread);
+    const double map_half = std::max(half.x, half.y) + reach + 0.05 * size;
+    glm::dmat4 map_from_world(1.0);
+    map_from_world[0][0] = map_from_world[1][1] = 1.0 / map_half;
+    map_from_world[3][0] = -c.x / map_half;
+    map_from_world[3][1] = -c.y / map_half;
+    map_from_world[2][2] = 0.0;
+    GL_CHECK(glBindFramebuffer(GL_FRAMEBUFFER, r.shadow_fbo));
+    GL_CHECK(glViewport(0, 0, kShadowMapSize, kShadowMapSize));
+    GL_CHECK(glClearColor(0, 0, 0, 0));
+    GL_CHECK(glClear(GL_COLOR_BUFFER_BIT));
+    const Program& sh = r.shadow;
+    GL_CHECK(glUseProgram(sh.id()));
+    const glm::mat4 mf = to_float(map_from_world);
+    GL_CHECK(glUniformMatrix4fv(sh.uniform("u_map_from_world"), 1, GL_FALSE, glm::value_ptr(mf)));
+    for (int k = 0; k < kShadowPasses; ++k) {
+      // a Vogel disc of directions: even coverage for any number of passes
+      const double radius = kShadowSpread * std::sqrt((k + 0.5) / kShadowPasses);
+      const double angle = k * 2.39996322972865332;  // the golden angle, radians
+      const Vec3 slope = shadow_slope + Vec3(radius * std::cos(angle), radius * std::sin(angle), 0);
+      GL_CHECK(glUniform2f(sh.uniform("u_slope"), float(slope.x), float(slope.y)));
+      GL_CHECK(glColorMask(k == 0, k == 1, k == 2, k == 3));
+      r.draw_shapes(scene, sh, false);
+    }
+    GL_CHECK(glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE));
+
+    // the shadows multiplied onto the floor in the target: the map's and a soft contact shadow
+    // under the character, fading with the contact as it rises off the floor
+    const double blob_min = 0.08 * size;
+    const Vec2 blob(std::max(half.x, blob_min) * 1.3, std::max(half.y, blob_min) * 1.3);
+    const float lift = float(std::clamp(bounds.lo.z / (0.5 * size), 0.0, 1.0));
+    GL_CHECK(glBindFramebuffer(GL_FRAMEBUFFER, target_framebuffer));
+    GL_CHECK(glViewport(0, 0, w, h));
+    GL_CHECK(glEnable(GL_BLEND));
+    GL_CHECK(glBlendFunc(GL_ZERO, GL_SRC_COLOR));
+    const Program& fs = r.floor_shadow;
+    GL_CHECK(glUseProgram(fs.id()));
+    GL_CHECK(glUniformMatrix4fv(fs.uniform("u_view_projection"), 1, GL_FALSE, glm::value_ptr(vpf)));
+    GL_CHECK(glUniform2f(fs.uniform("u_center"), float(c.x), float(c.y)));
+    GL_CHECK(glUniform1f(fs.uniform("u_half_size"),
+                         float(std::max({map_half, 2.0 * blob.x, 2.0 * blob.y}))));
+    GL_CHECK(glUniform2f(fs.uniform("u_floor_center"), float(root.x), float(root.y)));
+    GL_CHECK(glUniform1f(fs.uniform("u_floor_half_size"), float(kFloorHalfSize * size)));
+    GL_CHECK(glUniform2f(fs.uniform("u_blob_radius"), float(blob.x), float(blob.y)));
+    GL_CHECK(glUniform1f(fs.uniform("u_blob_strength"), kBlobStrength * (1.0f - lift)));
+    GL_CHECK(glUniform2f(fs.uniform("u_map_origin"), float(c.x - map_half), float(c.y - map_half)));
+    GL_CHECK(glUniform1f(fs.uniform("u_map_size"), float(2.0 * map_half)));
+    GL_CHECK(glUniform1f(fs.uniform("u_shadow_opacity"), kShadowOpacity));
+    GL_CHECK(glUniform1i(fs.uniform("u_shadow_map"), 0));
+    GL_CHECK(glActiveTexture(GL_TEXTURE0));
+    GL_CHECK(glBindTexture(GL_TEXTURE_2D, r.shadow_map));
+    r.floor_quad.draw();
+    GL_CHECK(glBindTexture(GL_TEXTURE_2D, 0));
+    GL_CHECK(glDisable(GL_BLEND));
+
+    // the rectangle the character and its markers cover (the whole viewport if the eye is
+    // inside its bounds), in GL's bottom-up pixels
+    r.build_overlay(scene, vp);
+    double x0 = w, y0 = h, x1 = 0, y1 = 0;
+    bool whole = false;
+    for (int k = 0; k < 8; ++k) {
+      const Vec3 corner((k & 1) ? bounds.hi.x : bounds.lo.x, (k & 2) ? bounds.hi.y : bounds.lo.y,
+                        (k & 4) ? bounds.hi.z : bounds.lo.z);
+      const Projection p = world_to_pixel(cam, scene.viewport, corner);
+      if (!p.in_front) whole = true;
+      x0 = std::min(x0, p.pixel.x);
+      x1 = std::max(x1, p.pixel.x);
+      y0 = std::min(y0, p.pixel.y);
+      y1 = std::max(y1, p.pixel.y);
+    }
+    for (const auto* list : {&r.tested, &r.on_top})
+      for (const OverlayVertex& v : *list) {
+        x0 = std::min(x0, double(v.pixel[0]));
+        x1 = std::max(x1, double(v.pixel[0]));
+        y0 = std::min(y0, double(v.pixel[1]));
+        y1 = std::max(y1, double(v.pixel[1]));
+      }
+    constexpr double kRectMargin = 2.0;  // pixels, for the anti-aliased edges
+    const int rx0 = whole ? 0 : std::clamp(int(std::floor(x0 - kRectMargin)), 0, w);
+    const int rx1 = whole ? w : std::clamp(int(std::ceil(x1 + kRectMargin)), 0, w);
+    const int ry0 = whole ? 0 : std::clamp(h - int(std::ceil(y1 + kRectMargin)), 0, h);
+    const int ry1 = whole ? h : std::clamp(h - int(std::floor(y0 - kRectMargin)), 0, h);
+
+    if (rx1 > rx0 && ry1 > ry0) {
+      // the character over transparent black, multisampled, in that rectangle only
+      GL_CHECK(glBindFramebuffer(GL_FRAMEBUFFER, r.scene_fbo));
+      GL_CHECK(glViewport(0, 0, w, h));
+      GL_CHECK(glEnable(GL_SCISSOR_TEST));
+      GL_CHECK(glScissor(rx0, ry0, rx1 - rx0, ry1 - ry0));
+      GL_CHECK(glClearColor(0, 0, 0, 0));
+      GL_CHECK(glClearDepth(1.0));
+      GL_CHECK(glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT));
+      GL_CHECK(glEnable(GL_DEPTH_TEST));
+      GL_CHECK(glDepthFunc(GL_LEQUAL));
+      GL_CHECK(glEnable(GL_CULL_FACE));
+      GL_CHECK(glCullFace(GL_BACK));
+      const Program& me = r.mesh;
+      GL_CHECK(glUseProgram(me.id()));
+      GL_CHECK(
+          glUniformMatrix4fv(me.uniform("u_view_projection"), 1, GL_FALSE, glm::value_ptr(vpf)));
+      const glm::vec3 eye(cam.eye());
+      GL_CHECK(glUniform3fv(me.uniform("u_eye"), 1, glm::value_ptr(eye)));
+      GL_CHECK(glUniform3f(me.uniform("u_key_dir"), float(key.x), float(key.y), float(key.z)));
+      GL_CHECK(glUniform3f(me.uniform("u_fill_dir"), float(fill.x), float(fill.y), float(fill.z)));
+      r.draw_shapes(scene, me, true);
+      GL_CHECK(glDisable(GL_CULL_FACE));
+
+      // markers: the parts behind the character faint, then the visible parts, then those
+      // always on top; blending onto transparent black leaves premultiplied colour
+      const Program& ov = r.overlay;
+      GL_CHECK(glUseProgram(ov.id()));
+      GL_CHECK(glUniform2f(ov.uniform("u_viewport"), float(w), float(h)));
+      GL_CHECK(glBindVertexArray(r.overlay_vao));
+      GL_CHECK(glEnable(GL_BLEND));
+      GL_CHECK(glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE,
+                                   GL_ONE_MINUS_SRC_ALPHA));
+      GL_CHECK(glDepthMask(GL_FALSE));
+      GL_CHECK(glDepthFunc(GL_GREATER));
+      GL_CHECK(glUniform1f(ov.uniform("u_alpha"), kHiddenAlpha));
+      r.draw_overlay_list(r.tested);
+      GL_CHECK(glDepthFunc(GL_LEQUAL));
+      GL_CHECK(glUniform1f(ov.uniform("u_alpha"), 1.0f));
+      r.draw_overlay_list(r.tested);
+      GL_CHECK(glDisable(GL_DEPTH_TEST));
+      r.draw_overlay_list(r.on_top);
+      GL_CHECK(glDepthMask(GL_TRUE));
+      GL_CHECK(glDepthFunc(GL_LESS));
+      GL_CHECK(glDisable(GL_BLEND));
+
+      // resolve the rectangle, then composite it over the target (premultiplied alpha)
+      GL_CHECK(glBindFramebuffer(GL_READ_FRAMEBUFFER, r.scene_fbo));
+      GL_CHECK(glBindFramebuffer(GL_DRAW_FRAMEBUFFER, r.resolve_fbo));
+      GL_CHECK(glBlitFramebuffer(rx0, ry0, rx1, ry1, rx0, ry0, rx1, ry1, GL_COLOR_BUFFER_BIT,
+                                 GL_NEAREST));
+      GL_CHECK(glBindFramebuffer(GL_FRAMEBUFFER, target_framebuffer));
+      GL_CHECK(glEnable(GL_BLEND));
+      GL_CHECK(glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA));
+      const Program& co = r.composite;
+      GL_CHECK(glUseProgram(co.id()));
+      GL_CHECK(glUniform1i(co.uniform("u_image"), 0));
+      GL_CHECK(glActiveTexture(GL_TEXTURE0));
+      GL_CHECK(glBindTexture(GL_TEXTURE_2D, r.resolve_texture));
+      GL_CHECK(glBindVertexArray(r.empty_vao));
+      GL_CHECK(glDrawArrays(GL_TRIANGLES, 0, 3));
+      GL_CHECK(glBindTexture(GL_TEXTURE_2D, 0));
+      GL_CHECK(glDisable(GL_BLEND));
+      GL_CHECK(glDisable(GL_SCISSOR_TEST));
+    }
+  }
+
+  // leave the target bound and the state plain, for Dear ImGui and glReadPixels
+  GL_CHECK(glBindFramebuffer(GL_FRAMEBUFFER, target_framebuffer));
+  GL_CHECK(glViewport(0, 0, w, h));
+  GL_CHECK(glBindVertexArray(0));
+  GL_CHECK(glUseProgram(0));
+  GL_CHECK(glDisable(GL_DEPTH_TEST));
+  GL_CHECK(glDisable(GL_BLEND));
+  GL_CHECK(glDisable(GL_SCISSOR_TEST));
+}
+
+Scene scene_of(const PosingSession& session) {
+  Scene s;
+  s.skeleton = &session.skeleton();
+  s.pose = &session.pose();
+  s.camera = session.camera();
+  s.viewport = session.viewport();
+  s.pins = session.pins();
+  s.show_pins = session.mode() == PoseMode::kInverse;
+  s.show_com = session.show_com();
+  s.highlight_link = session.hovered_link();
+  s.hot_pin = session.dragged_pin() >= 0 ? session.dragged_pin() : session.hovered_pin();
+  return s;
+}
+
+}  // namespace marionette::render

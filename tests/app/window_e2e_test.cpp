@@ -1,0 +1,234 @@
+// The real posing window under Xvfb, driven by xdotool as a user would drive it: number key,
+// Space, a click on the chain and a drag; then its --state-out file, its screenshot, and
+// `marionette render` of the same state.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <fstream>
+
+#include "image.hpp"
+#include "json_reader.hpp"
+#include "marionette/file_io.hpp"
+#include "marionette/picking.hpp"
+#include "marionette/text.hpp"
+#include "run_command.hpp"
+#include "test_models.hpp"
+
+namespace marionette {
+namespace {
+
+const Viewport kWindow{800, 600};  // the window's default size
+// Screen shots and renders of the same state: llvmpipe draws both, so they agree up to the
+// panel's frame-time text.
+constexpr int kPixelThreshold = 40;
+constexpr double kMaxDifferingFraction = 0.01;
+constexpr double kMaxMeanDifference = 1.5;
+
+bool have(const char* program) {
+  return test::run_command(std::string("command -v ") + program).exit_code == 0;
+}
+
+std::string vec(const Vec3& v) {
+  return format_number(v.x) + "," + format_number(v.y) + "," + format_number(v.z);
+}
+
+Vec3 to_vec(const test::JsonValue& v) {
+  const std::vector<double> n = v.numbers();
+  return {n.at(0), n.at(1), n.at(2)};
+}
+
+// Integer pixels, as the cursor reports them.
+Vec2 whole(const Vec2& p) {
+  return {std::round(p.x), std::round(p.y)};
+}
+
+std::string pixel(const Vec2& p) {
+  return std::to_string(static_cast<int>(p.x)) + " " + std::to_string(static_cast<int>(p.y));
+}
+
+class WindowEndToEnd : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    if (!have("xvfb-run") || !have("xdotool"))
+      GTEST_SKIP() << "xvfb-run or xdotool is not installed (apt-get install xvfb xauth xdotool): "
+                      "the real-window tests need them";
+    dir_ = test::make_temp_dir("window");
+  }
+  void TearDown() override {
+    if (!dir_.empty() && !HasFailure()) std::filesystem::remove_all(dir_);
+  }
+
+  // Runs `actions` (xdotool lines, $WID is the window) against a marionette window started with
+  // `args`, under a fresh Xvfb; returns the script's output.
+  test::CommandResult run_window(const std::string& args, const std::string& actions) {
+    const std::string script = dir_ + "/drive.sh";
+    // xvfb-run can hand over before its server takes connections: wait until it does
+    std::ofstream(script)
+        << "#!/bin/sh\n"
+           "for i in $(seq 1 100); do\n"
+           "  xdotool getdisplaygeometry >/dev/null 2>&1 && break\n"
+           "  sleep 0.1\n"
+           "done\n"
+        << test::marionette_exe() << " " << args << " >" << dir_ << "/app.out 2>" << dir_
+        << "/app.err &\n"
+        << "PID=$!\n"
+           "WID=''\n"
+           "for i in $(seq 1 600); do\n"
+           "  WID=$(xdotool search --name '^Marionette' 2>/dev/null | head -n 1)\n"
+           "  [ -n \"$WID\" ] && break\n"
+           "  kill -0 $PID 2>/dev/null || { echo 'the window died'; exit 3; }\n"
+           "  sleep 0.1\n"
+           "done\n"
+           "[ -n \"$WID\" ] || { kill $PID; echo 'no window'; exit 4; }\n"
+           "sleep 1.5\n"
+        << actions
+        << "wait $PID\n"
+           "echo \"exit=$?\"\n";
+    // a server number of our own (-a moves on from it if taken), away from other users' :99
+    const int server = 100 + static_cast<int>(getpid() % 800);
+    return test::run_command("xvfb-run -a -n " + std::to_string(server) +
+                             " -s '-screen 0 1024x768x24' sh " + script);
+  }
+
+  std::string dir_;
+};
+
+TEST_F(WindowEndToEnd, NumberKeySpaceClickAndDragPosesTheChain) {
+  // where the chain's top link is on screen at rest, seen by the window's default camera
+  const Model chain = test::load_bundled("chain10.model");
+  const Skeleton& s = chain.skeleton;
+  const Pose rest(s);
+  const OrbitCamera camera = default_camera(chain, kWindow);
+  const int tip = s.find_link("link10");
+  const Vec2 press =
+      whole(world_to_pixel(camera, kWindow, point_world(rest, tip, {0, -0.0215, 0.12})).pixel);
+  const PickHit grabbed = pick_pixel(s, rest, camera, kWindow, press);
+  ASSERT_EQ(grabbed.link, tip) << "the test's press pixel misses the chain";
+  const Vec2 release = press + Vec2(-120, 40);
+
+  // 2: the chain; Space: inverse kinematics; R: the rest pose; then press on the tip and drag in
+  // steps; wait for IK; move off the window (nothing hovered); screenshot; Esc
+  std::string drag;
+  constexpr int kSteps = 8;
+  for (int i = 1; i <= kSteps; ++i)
+    drag += "xdotool mousemove --window $WID " +
+            pixel(whole(press + (release - press) * (i / double(kSteps)))) + "\nsleep 0.1\n";
+  const std::string xshot = dir_ + "/x-screenshot.png";
+  const bool have_import = have("import");
+  const std::string actions =
+      "xdotool mousemove --window $WID 780 580\n"
+      "xdotool windowfocus $WID\n"
+      "sleep 0.3\n"
+      "xdotool key 2\nsleep 0.8\n"
+      "xdotool key space\nsleep 0.4\n"
+      "xdotool key r\nsleep 0.6\n"
+      "xdotool mousemove --window $WID " +
+      pixel(press) +
+      "\nsleep 0.4\n"
+      "xdotool mousedown 1\nsleep 0.4\n" +
+      drag +
+      "xdotool mouseup 1\nsleep 3\n"
+      "xdotool mousemove 1015 760\nsleep 1\n" +
+      (have_import ? "import -window $WID " + xshot + "\n" : std::string()) +
+      "xdotool key Escape\n";
+  const std::string state_path = dir_ + "/state.json";
+  const std::string shot = dir_ + "/screenshot.png";
+  const test::CommandResult r =
+      run_window("--state-out " + state_path + " --screenshot-out " + shot, actions);
+  const std::string app_err =
+      read_file(dir_ + "/app.err").ok() ? *read_file(dir_ + "/app.err") : "";
+  ASSERT_NE(r.out.find("exit=0"), std::string::npos) << r.out << r.err << app_err;
+  EXPECT_EQ(app_err, "") << "the window reported errors";
+
+  // the state file
+  Result<std::string> text = read_file(state_path);
+  ASSERT_TRUE(text.ok()) << text.error();
+  const auto doc = test::parse_json(*text);
+  ASSERT_TRUE(doc.has_value()) << *text;
+  const test::JsonValue& st = *doc;
+  EXPECT_EQ(st["mode"].string, "ik");
+  EXPECT_EQ(st["model"].string, "chain10");
+  EXPECT_EQ(st["gl_errors"].number, 0);
+  EXPECT_EQ(st["viewport"].numbers(), (std::vector<double>{800, 600}));
+  ASSERT_EQ(st["pins"].size(), 1u) << *text;
+  const test::JsonValue& pin = st["pins"][0];
+  EXPECT_EQ(pin["link"].string, "link10");
+  EXPECT_LT(glm::length(to_vec(pin["body_point"]) - grabbed.p_body), 1e-9)
+      << "the pin is not at the point under the press";
+
+  // the target moved in the view plane through the grabbed point, and sits under the release
+  const Vec3 target = to_vec(pin["target"]);
+  const Vec3 start = grabbed.p_world;
+  EXPECT_NEAR(dot(target - start, camera.forward()), 0.0, 1e-9);
+  const Ray ray = pixel_ray(camera, kWindow, release);
+  const Vec3 v = target - ray.origin;
+  EXPECT_LT(glm::length(v - dot(v, ray.direction) * ray.direction), 1e-9);
+  // by the expected amount: the drag's pixels times the size of a pixel at the point's depth
+  const double depth = dot(start - camera.eye(), camera.forward());
+  const double metres_per_pixel = 2.0 * depth * std::tan(0.5 * camera.fov_y) / kWindow.height;
+  EXPECT_NEAR(glm::length(target - start), glm::length(release - press) * metres_per_pixel, 1e-9);
+  EXPECT_NEAR(dot(target - start, camera.right()), -120 * metres_per_pixel, 1e-9);
+
+  // and the chain's tip followed it: in the chain's plane (it cannot leave it), and on screen
+  const Vec3 reached = to_vec(pin["reached"]);
+  EXPECT_NEAR(reached.x, target.x, 5e-3);
+  EXPECT_NEAR(reached.z, target.z, 5e-3);
+  EXPECT_LT(glm::length(world_to_pixel(camera, kWindow, reached).pixel - release), 3.0);
+  const std::vector<double> q = st["q"].numbers();
+  ASSERT_EQ(q.size(), 10u);
+  EXPECT_GT(std::abs(q[0]) + std::abs(q[1]) + std::abs(q[2]), 0.05);
+
+  // `marionette render` of the same state matches what the window showed
+  std::string qs;
+  for (double x : q) qs += (qs.empty() ? "" : ",") + format_number(x);
+  const test::JsonValue& c = st["camera"];
+  const std::string cam = format_number(c["yaw"].number) + "," + format_number(c["pitch"].number) +
+                          "," + format_number(c["distance"].number) + "," +
+                          vec(to_vec(c["target"]));
+  const std::string rendered = dir_ + "/render.png";
+  const test::CommandResult rr = test::run_command(
+      test::marionette_exe() + " render --model " + st["model_file"].string + " --q " + qs +
+      " --mode ik --pin link10:" + vec(to_vec(pin["body_point"])) + "=" + vec(target) +
+      " --camera " + cam + " --size 800x600 --ui --out " + rendered);
+  ASSERT_EQ(rr.exit_code, 0) << rr.err;
+  Result<render::Image> from_render = render::read_png(rendered);
+  ASSERT_TRUE(from_render.ok()) << from_render.error();
+  std::vector<std::string> shots = {shot};
+  if (have_import) shots.push_back(xshot);
+  for (const std::string& path : shots) {
+    Result<render::Image> from_window = render::read_png(path);
+    ASSERT_TRUE(from_window.ok()) << from_window.error();
+    const render::ImageDiff d = render::compare_images(*from_window, *from_render, kPixelThreshold);
+    ASSERT_TRUE(d.same_size) << path << " is " << from_window->width << "x" << from_window->height;
+    EXPECT_LE(d.fraction_over, kMaxDifferingFraction) << path << " vs " << rendered;
+    EXPECT_LE(d.mean_abs, kMaxMeanDifference) << path << " vs " << rendered;
+  }
+}
+
+TEST_F(WindowEndToEnd, RightClickRemovesAPinAndTheWindowQuitsCleanly) {
+  // start on the chain in inverse mode with one pin where the tip is (no motion), right-click its
+  // marker, and check the state file says it is gone
+  const Model chain = test::load_bundled("chain10.model");
+  const Pose rest(chain.skeleton);
+  const OrbitCamera camera = default_camera(chain, kWindow);
+  const Vec3 p_body(0, 0, 0.2);
+  const Vec3 p = point_world(rest, chain.skeleton.find_link("link10"), p_body);
+  const Vec2 at = whole(world_to_pixel(camera, kWindow, p).pixel);
+  const std::string state_path = dir_ + "/state.json";
+  const test::CommandResult r = run_window("--model chain10 --mode ik --pin link10:" + vec(p_body) +
+                                               "=" + vec(p) + " --state-out " + state_path,
+                                           "xdotool mousemove --window $WID " + pixel(at) +
+                                               "\nsleep 0.4\nxdotool click 3\nsleep 0.8\n"
+                                               "xdotool windowfocus $WID\nxdotool key Escape\n");
+  ASSERT_NE(r.out.find("exit=0"), std::string::npos) << r.out << r.err;
+  Result<std::string> text = read_file(state_path);
+  ASSERT_TRUE(text.ok()) << text.error();
+  const auto doc = test::parse_json(*text);
+  ASSERT_TRUE(doc.has_value());
+  EXPECT_EQ((*doc)["mode"].string, "ik");
+  EXPECT_EQ((*doc)["pins"].size(), 0u) << *text;
+  EXPECT_GT((*doc)["frames"].number, 3);
+}
+
+}  // namespace
+}  // namespace marionette
