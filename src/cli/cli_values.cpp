@@ -49,8 +49,8 @@ Result<std::vector<double>> parse_exact_list(std::string_view text, std::size_t 
                                              std::string_view option, std::string_view what) {
   const auto values = parse_number_list(text, ',', /*angles=*/false);
   if (!values)
-    return make_error(std::string(option) + ": expected comma-separated numbers, got '" +
-                      std::string(text) + "'");
+    return make_error(std::string(option) + ": expected comma-separated numbers, got " +
+                      marionette::quoted(text));
   if (values->size() != count)
     return make_error(std::string(option) + ": expected " + std::to_string(count) + " numbers (" +
                       std::string(what) + "), got " + std::to_string(values->size()));
@@ -62,7 +62,7 @@ Result<Pin> parse_pin(std::string_view text, const Skeleton& skeleton) {
   const std::size_t colon = text.rfind(':');
   const std::size_t eq = text.find('=', colon == std::string_view::npos ? 0 : colon);
   if (colon == std::string_view::npos || eq == std::string_view::npos || colon == 0)
-    return make_error("--pin: expected LINK:lx,ly,lz=wx,wy,wz, got '" + shown + "'");
+    return make_error("--pin: expected LINK:lx,ly,lz=wx,wy,wz, got " + marionette::quoted(shown));
   const std::string link(text.substr(0, colon));
   Pin pin;
   pin.link = skeleton.find_link(link);
@@ -71,16 +71,17 @@ Result<Pin> parse_pin(std::string_view text, const Skeleton& skeleton) {
     for (int i = 0; i < skeleton.link_count() && i < 12; ++i)
       names += (i ? ", " : "") + skeleton.link(i).name;
     if (skeleton.link_count() > 12) names += ", ...";
-    return make_error("--pin: unknown link '" + link + "' (links: " + names + ")");
+    return make_error("--pin: unknown link " + marionette::quoted(link) + " (links: " + names +
+                      ")");
   }
   const auto local = parse_number_list(text.substr(colon + 1, eq - colon - 1));
   const auto target = parse_number_list(text.substr(eq + 1));
   if (!local || local->size() != 3)
-    return make_error("--pin: expected 3 numbers lx,ly,lz after 'LINK:', got '" +
-                      std::string(text.substr(colon + 1, eq - colon - 1)) + "'");
+    return make_error("--pin: expected 3 numbers lx,ly,lz after 'LINK:', got " +
+                      marionette::quoted(text.substr(colon + 1, eq - colon - 1)));
   if (!target || target->size() != 3)
-    return make_error("--pin: expected 3 numbers wx,wy,wz after '=', got '" +
-                      std::string(text.substr(eq + 1)) + "'");
+    return make_error("--pin: expected 3 numbers wx,wy,wz after '=', got " +
+                      marionette::quoted(text.substr(eq + 1)));
   pin.p_body = Vec3((*local)[0], (*local)[1], (*local)[2]);
   pin.target = Vec3((*target)[0], (*target)[1], (*target)[2]);
   return pin;

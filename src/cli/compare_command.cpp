@@ -4,19 +4,14 @@
 //
 // Per model, the pins are its end effectors (end_effectors.hpp: the tips of its leaf links; fabrik
 // applies only to serial chains, which have exactly one). Per (model, solver):
-//   tracking  pin l's target moves on  t_l(T) = mu_l + sum_a kAmplitude s_a e_a sin(w_la T + p_la),
-//             where mu_l, e_a and s_a^2 are the mean, principal axes and variances of where pin l
-//             goes over kSpreadSamples random poses with a free root held at rest (so the targets
-//             explore what the limbs reach, and a planar chain's targets stay in its plane); at
-//             kAmplitude = 1 deviation they stay mostly within reach (arm2's leave it at times),
-//             so this measures accuracy and lag, and the hold below what happens out of reach.
-//             T advances kFrameTime per step. From the rest pose, --warmup steps, then --steps
-//             scored ones: mean and max over them of the largest pin error, and the median of the
-//             solver's own time per step.
-//   jitter    then every target jumps to mu_l pushed kFarLengths characteristic lengths farther
-//             from the root (unreachable) and stays: after --hold steps to settle, the mean
-//             |dtheta| per DOF per step over --hold more steps (radians; metres for slides),
-//             and the error left.
+//   tracking  pin l's target moves on its seeded sinusoid (target_paths.hpp), mostly within
+//             reach (arm2's leave it at times), so this measures accuracy and lag, and the hold
+//             below what happens out of reach. T advances kFrameTime per step. From the rest
+//             pose, --warmup steps, then --steps scored ones: mean and max over them of the
+//             largest pin error, and the median of the solver's own time per step.
+//   jitter    then every target jumps to its unreachable point (target_paths.hpp) and stays:
+//             after --hold steps to settle, the mean |dtheta| per DOF per step over --hold more
+//             steps (radians; metres for slides), and the error left.
 //   converge  --trials reachable goals (the pins where a random pose within kGoalFraction of each
 //             DOF's range puts them), each solved from kBentStart radians on every DOF: how many
 //             reach kConvergedTolerance within kMaxConvergeSteps steps, and the median steps.
@@ -24,7 +19,6 @@
 // it (Buss's plain DLS), and the sweep repeats both for delta = f L^2 (L the characteristic length)
 // for each f of --deltas. Outputs: DIR/compare.csv (one row per run) and DIR/compare.png.
 #include <algorithm>
-#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -35,125 +29,22 @@
 
 #include "cli_values.hpp"
 #include "command.hpp"
-#include "marionette/end_effectors.hpp"
 #include "marionette/solvers.hpp"
-#include "marionette/svd.hpp"
 #include "marionette/text.hpp"
 #include "plot.hpp"
+#include "target_paths.hpp"
 
 namespace marionette::cli {
 namespace {
 
-constexpr double kFrameTime = 1.0 / 60.0;  // seconds of target motion per solver step
-constexpr double kAmplitude = 1.0;         // target excursion, in deviations of the pin's spread
-constexpr int kSpreadSamples = 64;         // random poses behind each pin's mean and spread
-constexpr double kSpreadFraction = 0.5;    // of each DOF's range (unlimited DOF: kUnlimitedRange)
-constexpr double kUnlimitedRange = 0.5;    // radians or metres either side, for unlimited DOF
-constexpr double kFarLengths = 2.0;        // hold targets this many lengths beyond the mean
-constexpr double kGoalFraction = 0.25;     // reachable goals: random poses within this of ranges
-constexpr double kBentStart = 0.1;         // radians on every DOF: a non-singular start
+constexpr double kGoalFraction = 0.25;        // reachable goals: random poses within this of ranges
+constexpr double kBentStart = 0.1;            // radians on every DOF: a non-singular start
 constexpr double kConvergedTolerance = 1e-6;  // metres
 constexpr int kMaxConvergeSteps = 3000;
-constexpr unsigned kSeed = 20050701;  // every random draw of the protocol starts here
-
-// Base angular frequencies (rad/s) of the three target axes a; pin l adds l * kFrequencyShift so
-// that pins move independently, and its phases are l * kPinPhase + a * kAxisPhase (radians).
-constexpr double kFrequencies[3] = {0.9, 1.3, 1.7};
-constexpr double kFrequencyShift = 0.23;
-constexpr double kPinPhase = 1.1;
-constexpr double kAxisPhase = 2.1;
 
 int bad(std::ostream& err, const std::string& message) {
   err << "marionette compare: " << message << '\n';
   return kExitBadInput;
-}
-
-std::vector<std::string> split_commas(const std::string& text) {
-  std::vector<std::string> out;
-  std::size_t start = 0;
-  while (start <= text.size()) {
-    const std::size_t comma = text.find(',', start);
-    const std::size_t end = comma == std::string::npos ? text.size() : comma;
-    if (end > start) out.push_back(text.substr(start, end - start));
-    if (comma == std::string::npos) break;
-    start = comma + 1;
-  }
-  return out;
-}
-
-// A random pose: within `fraction` of each limited DOF's range around its middle, within
-// +-kUnlimitedRange for unlimited ones; a free root's DOF stay at 0 when `hold_root`.
-std::vector<double> random_pose(const Skeleton& s, std::mt19937& rng, double fraction,
-                                bool hold_root) {
-  std::vector<double> q(static_cast<std::size_t>(s.dof_count()));
-  for (int k = 0; k < s.dof_count(); ++k) {
-    const bool limited = std::isfinite(s.lower(k)) && std::isfinite(s.upper(k));
-    const double mid = limited ? 0.5 * (s.lower(k) + s.upper(k)) : 0.0;
-    const double half = limited ? 0.5 * (s.upper(k) - s.lower(k)) * fraction : kUnlimitedRange;
-    const double v = std::uniform_real_distribution<double>(mid - half, mid + half)(rng);
-    q[k] = hold_root && s.joint_type(s.dof_joint(k)) == JointType::kFree ? 0.0 : v;
-  }
-  clamp_to_limits(s, q);
-  return q;
-}
-
-// The moving targets, and the unreachable ones the hold phase uses.
-struct TargetPaths {
-  std::vector<Vec3> mean, far;
-  std::vector<std::array<Vec3, 3>> axes;  // amplitude * deviation * principal axis
-  std::vector<std::array<double, 3>> frequency, phase;
-
-  Vec3 at(std::size_t l, double t) const {
-    Vec3 p = mean[l];
-    for (int a = 0; a < 3; ++a) p += axes[l][a] * std::sin(frequency[l][a] * t + phase[l][a]);
-    return p;
-  }
-};
-
-TargetPaths make_paths(const Skeleton& s, const std::vector<EndEffector>& pins) {
-  TargetPaths paths;
-  std::mt19937 rng(kSeed);
-  std::vector<std::vector<Vec3>> samples(pins.size());
-  Pose pose(s);
-  for (int i = 0; i < kSpreadSamples; ++i) {
-    pose.q = random_pose(s, rng, kSpreadFraction, /*hold_root=*/true);
-    forward_kinematics(s, pose);
-    for (std::size_t l = 0; l < pins.size(); ++l)
-      samples[l].push_back(point_world(pose, pins[l].link, pins[l].p_body));
-  }
-  const Pose rest(s);
-  const Vec3 root = rest.world_from_body[0].translation;
-  Svd svd3;
-  for (std::size_t l = 0; l < pins.size(); ++l) {
-    // mean and covariance of the pin's positions; the covariance's SVD is its eigensystem
-    Vec3 mean(0.0);
-    for (const Vec3& p : samples[l]) mean += p;
-    mean /= static_cast<double>(samples[l].size());
-    double cov[9] = {};
-    for (const Vec3& p : samples[l]) {
-      const Vec3 d = p - mean;
-      for (int r = 0; r < 3; ++r)
-        for (int c = 0; c < 3; ++c) cov[r * 3 + c] += d[r] * d[c] / samples[l].size();
-    }
-    svd(cov, 3, 3, svd3);
-    std::array<Vec3, 3> axes;
-    std::array<double, 3> freq, phase;
-    for (int a = 0; a < 3; ++a) {
-      const Vec3 axis(svd3.u[0 * 3 + a], svd3.u[1 * 3 + a], svd3.u[2 * 3 + a]);
-      axes[a] = axis * (kAmplitude * std::sqrt(std::max(0.0, svd3.s[a])));
-      freq[a] = kFrequencies[a] + kFrequencyShift * static_cast<double>(l);
-      phase[a] = kPinPhase * static_cast<double>(l) + kAxisPhase * a;
-    }
-    // the hold target: beyond the mean, away from the root
-    Vec3 out = mean - root;
-    out = norm(out) > 1e-9 ? out / norm(out) : Vec3(svd3.u[0], svd3.u[3], svd3.u[6]);
-    paths.mean.push_back(mean);
-    paths.far.push_back(mean + kFarLengths * s.characteristic_length() * out);
-    paths.axes.push_back(axes);
-    paths.frequency.push_back(freq);
-    paths.phase.push_back(phase);
-  }
-  return paths;
 }
 
 // One row of the comparison.
@@ -258,13 +149,6 @@ void run_convergence(const Model& m, std::string_view name, double damping, bool
   }
 }
 
-std::string csv_number(double v) {
-  if (!std::isfinite(v)) return "";
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.6g", v);
-  return buf;
-}
-
 bool write_csv(const std::filesystem::path& path, const std::vector<Row>& rows,
                std::string& error) {
   std::ofstream f(path);
@@ -293,9 +177,6 @@ bool write_csv(const std::filesystem::path& path, const std::vector<Row>& rows,
 const plot::Color kSeriesColors[] = {{31, 119, 180}, {255, 127, 14},  {44, 160, 44},
                                      {214, 39, 40},  {148, 103, 189}, {140, 86, 75},
                                      {23, 190, 207}, {127, 127, 127}};
-const plot::Color kModelColors[] = {
-    {31, 119, 180}, {255, 127, 14},  {44, 160, 44},   {214, 39, 40},  {148, 103, 189},
-    {140, 86, 75},  {227, 119, 194}, {127, 127, 127}, {188, 189, 34}, {23, 190, 207}};
 // Drawn as zero on the log plots: joint motion this small is rounding, not jitter.
 constexpr double kJitterFloor = 1e-12;  // radians per DOF per step
 
@@ -428,15 +309,16 @@ int run(const ParsedArgs& args, std::ostream& out, std::ostream& err) {
       const auto v = parse_count(*text);
       if (!v || (*v == 0 && !c.zero_ok))
         return bad(err, std::string("--") + c.name + ": expected a " +
-                            (c.zero_ok ? "whole number" : "positive whole number") + ", got '" +
-                            *text + "'");
+                            (c.zero_ok ? "whole number" : "positive whole number") + ", got " +
+                            marionette::quoted(*text));
       *c.value = *v;
     }
   std::vector<double> factors = {1e-6, 1e-5, 1e-4, 1e-3, 1e-2, 1e-1};
   if (const auto d = args.get("deltas")) {
     const auto v = parse_number_list(*d);
     if (!v || v->empty())
-      return bad(err, "--deltas: expected comma-separated positive numbers, got '" + *d + "'");
+      return bad(err, "--deltas: expected comma-separated positive numbers, got " +
+                          marionette::quoted(*d));
     for (double f : *v)
       if (!(f > 0.0)) return bad(err, "--deltas: every factor must be positive");
     factors = *v;
@@ -449,7 +331,8 @@ int run(const ParsedArgs& args, std::ostream& out, std::ostream& err) {
         std::string known;
         for (std::string_view n : solver_names())
           known += (known.empty() ? "" : ", ") + std::string(n);
-        return bad(err, "--solvers: unknown solver '" + name + "' (solvers: " + known + ")");
+        return bad(err, "--solvers: unknown solver " + marionette::quoted(name) +
+                            " (solvers: " + known + ")");
       }
   } else {
     for (std::string_view n : solver_names()) solvers.emplace_back(n);

@@ -22,7 +22,7 @@ Result<double> units_option(const ParsedArgs& args) {
   if (text == "cm") return 100.0;
   if (text == "mm") return 1000.0;
   if (text == "m") return 1.0;
-  return make_error("--units: expected cm, mm or m, got '" + text + "'");
+  return make_error("--units: expected cm, mm or m, got " + marionette::quoted(text));
 }
 
 // The value after "KEY" on its own line of `text` ("Frames: 12" -> "12"), for the summary line.
@@ -47,7 +47,8 @@ int run(const ParsedArgs& args, std::ostream& out, std::ostream& err) {
   if (const auto fps = args.get("fps")) {
     const auto v = parse_number(*fps);
     if (!v || !(*v > 0.0))
-      return bad(err, "--fps: expected a positive number of frames per second, got '" + *fps + "'");
+      return bad(err, "--fps: expected a positive number of frames per second, got " +
+                          marionette::quoted(*fps));
     options.fps = *v;
   }
 

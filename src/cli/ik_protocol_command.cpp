@@ -51,25 +51,26 @@ int run(const ParsedArgs& args, std::ostream& out, std::ostream& err) {
   if (const auto v = args.get("samples")) {
     const auto n = parse_count(*v);
     if (!n || *n == 0)
-      return bad(err, "--samples: expected a positive whole number, got '" + *v + "'");
+      return bad(err, "--samples: expected a positive whole number, got " + marionette::quoted(*v));
     samples = *n;
   }
   double budget_ms = kDefaultBudgetMs, tolerance = kDefaultTolerance;
   if (const auto v = args.get("budget-ms")) {
     const auto b = parse_number(*v);
     if (!b || !(*b > 0.0))
-      return bad(err, "--budget-ms: expected a positive number, got '" + *v + "'");
+      return bad(err, "--budget-ms: expected a positive number, got " + marionette::quoted(*v));
     budget_ms = *b;
   }
   if (const auto v = args.get("tol")) {
     const auto t = parse_number(*v);
-    if (!t || !(*t > 0.0)) return bad(err, "--tol: expected a positive number, got '" + *v + "'");
+    if (!t || !(*t > 0.0))
+      return bad(err, "--tol: expected a positive number, got " + marionette::quoted(*v));
     tolerance = *t;
   }
   unsigned seed = 1;
   if (const auto v = args.get("seed")) {
     const auto n = parse_count(*v);
-    if (!n) return bad(err, "--seed: expected a whole number, got '" + *v + "'");
+    if (!n) return bad(err, "--seed: expected a whole number, got " + marionette::quoted(*v));
     seed = static_cast<unsigned>(*n);
   }
 

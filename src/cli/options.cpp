@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "marionette/text.hpp"
+
 namespace marionette::cli {
 
 std::optional<std::string> ParsedArgs::get(std::string_view name) const {
@@ -23,7 +25,7 @@ Result<ParsedArgs> parse_args(const std::vector<std::string>& args,
   for (std::size_t i = 0; i < args.size(); ++i) {
     std::string arg = args[i];
     if (arg.rfind("--", 0) != 0 || arg.size() == 2)
-      return make_error(prefix + "unexpected argument '" + arg + "'" + see);
+      return make_error(prefix + "unexpected argument " + marionette::quoted(arg) + see);
     std::string name = arg.substr(2);
     std::optional<std::string> inline_value;
     if (const std::size_t eq = name.find('='); eq != std::string::npos) {
@@ -32,12 +34,14 @@ Result<ParsedArgs> parse_args(const std::vector<std::string>& args,
     }
     const auto spec = std::find_if(specs.begin(), specs.end(),
                                    [&](const OptionSpec& s) { return s.name == name; });
-    if (spec == specs.end()) return make_error(prefix + "unknown option '--" + name + "'" + see);
+    if (spec == specs.end())
+      return make_error(prefix + "unknown option " + marionette::quoted("--" + name) + see);
     std::vector<std::string>& slot = parsed.values_[name];
     if (!slot.empty() && !spec->repeatable)
-      return make_error(prefix + "option '--" + name + "' given twice");
+      return make_error(prefix + "option " + marionette::quoted("--" + name) + " given twice");
     if (spec->value_name.empty()) {
-      if (inline_value) return make_error(prefix + "option '--" + name + "' takes no value");
+      if (inline_value)
+        return make_error(prefix + "option " + marionette::quoted("--" + name) + " takes no value");
       slot.push_back("");
       continue;
     }
@@ -45,14 +49,15 @@ Result<ParsedArgs> parse_args(const std::vector<std::string>& args,
       slot.push_back(*inline_value);
     } else {
       if (i + 1 >= args.size())
-        return make_error(prefix + "option '--" + name + "' needs a value " + spec->value_name);
+        return make_error(prefix + "option " + marionette::quoted("--" + name) + " needs a value " +
+                          spec->value_name);
       slot.push_back(args[++i]);
     }
   }
   for (const OptionSpec& s : specs)
     if (s.required && !parsed.has(s.name))
-      return make_error(prefix + "missing required option '--" + s.name + " " + s.value_name + "'" +
-                        see);
+      return make_error(prefix + "missing required option " +
+                        marionette::quoted("--" + s.name + " " + s.value_name) + see);
   return parsed;
 }
 

@@ -38,15 +38,16 @@ Result<void> apply_camera(std::string_view text, OrbitCamera& camera) {
   const auto bad = [&] {
     return make_error(
         "--camera: expected yaw,pitch,distance or yaw,pitch,distance,tx,ty,tz "
-        "(angles in radians or with 'deg', distance > 0), got '" +
-        shown + "'");
+        "(angles in radians or with 'deg', distance > 0), got " +
+        marionette::quoted(shown));
   };
   if (parts.size() != 3 && parts.size() != 6) return bad();
   const auto yaw = parse_angle(parts[0]), pitch = parse_angle(parts[1]);
   const auto distance = parse_number(parts[2]);
   if (!yaw || !pitch || !distance || !(*distance > 0.0)) return bad();
   if (std::abs(*pitch) > OrbitCamera::kMaxPitch)
-    return make_error("--camera: pitch must be within +-89deg, got '" + parts[1] + "'");
+    return make_error("--camera: pitch must be within +-89deg, got " +
+                      marionette::quoted(parts[1]));
   camera.yaw = *yaw;
   camera.pitch = *pitch;
   camera.distance = *distance;
@@ -81,8 +82,8 @@ Result<Viewport> parse_size(std::string_view text) {
   const std::size_t x = text.find('x');
   const auto bad = [&] {
     return make_error("--size: expected WxH with each side " + std::to_string(kMinViewportSide) +
-                      ".." + std::to_string(kMaxViewportSide) + ", got '" + std::string(text) +
-                      "'");
+                      ".." + std::to_string(kMaxViewportSide) + ", got " +
+                      marionette::quoted(text));
   };
   if (x == std::string_view::npos) return bad();
   const auto w = parse_count(text.substr(0, x)), h = parse_count(text.substr(x + 1));
@@ -109,11 +110,12 @@ Result<PosingSession> session_from_args(const ParsedArgs& args, const Viewport& 
   PoseMode mode = args.has("pin") ? PoseMode::kInverse : PoseMode::kForward;
   if (const auto m = args.get("mode")) {
     if (!parse_pose_mode(*m, mode))
-      return make_error("--mode: expected 'fk' or 'ik', got '" + *m + "'");
+      return make_error("--mode: expected 'fk' or 'ik', got " + marionette::quoted(*m));
   }
   if (const auto t = args.get("time")) {
     const auto seconds = parse_number(*t);
-    if (!seconds) return make_error("--time: expected a number of seconds, got '" + *t + "'");
+    if (!seconds)
+      return make_error("--time: expected a number of seconds, got " + marionette::quoted(*t));
     session.set_animation_time(*seconds);
   }
   session.set_mode(mode);

@@ -24,8 +24,8 @@ Result<double> positive_option(const ParsedArgs& args, const char* name, double 
   if (!text) return fallback;
   const auto v = parse_number(*text);
   if (!v || !(*v > 0.0))
-    return make_error(std::string("--") + name + ": expected a positive number, got '" + *text +
-                      "'");
+    return make_error(std::string("--") + name + ": expected a positive number, got " +
+                      marionette::quoted(*text));
   return *v;
 }
 
@@ -49,8 +49,9 @@ int run(const ParsedArgs& args, std::ostream& out, std::ostream& err) {
     const std::size_t eq = text.find('=');
     const int link = eq == std::string::npos ? -1 : s.find_link(text.substr(0, eq));
     if (eq == std::string::npos)
-      return bad(err, "--orient: expected LINK=rx,ry,rz, got '" + text + "'");
-    if (link < 0) return bad(err, "--orient: unknown link '" + text.substr(0, eq) + "'");
+      return bad(err, "--orient: expected LINK=rx,ry,rz, got " + marionette::quoted(text));
+    if (link < 0)
+      return bad(err, "--orient: unknown link " + marionette::quoted(text.substr(0, eq)));
     auto r = parse_exact_list(text.substr(eq + 1), 3, "--orient", "a rotation vector rx,ry,rz");
     if (!r) return bad(err, r.error());
     solver.constraints().orientations.push_back({link, exp_so3({(*r)[0], (*r)[1], (*r)[2]}), 0.0});
@@ -72,20 +73,21 @@ int run(const ParsedArgs& args, std::ostream& out, std::ostream& err) {
   if (const auto g = args.get("rest-pull")) {
     const auto v = parse_number(*g);
     if (!v || *v < 0.0 || *v > 1.0)
-      return bad(err, "--rest-pull: expected a number in [0, 1], got '" + *g + "'");
+      return bad(err, "--rest-pull: expected a number in [0, 1], got " + marionette::quoted(*g));
     settings.rest_pull = *v;
   }
   if (const auto b = args.get("budget-ms")) {
     const auto v = parse_number(*b);
     if (!v || *v < 0.0)
-      return bad(err, "--budget-ms: expected milliseconds >= 0, got '" + *b + "'");
+      return bad(err, "--budget-ms: expected milliseconds >= 0, got " + marionette::quoted(*b));
     settings.budget_ms = *v;
     settings.restarts = *v > 0.0;
   }
   if (const auto it = args.get("iterations")) {
     const auto v = parse_count(*it);
     if (!v || *v == 0)
-      return bad(err, "--iterations: expected a positive whole number, got '" + *it + "'");
+      return bad(err,
+                 "--iterations: expected a positive whole number, got " + marionette::quoted(*it));
     settings.max_iterations = *v;
   }
   if (const auto w = args.get("weights")) {
