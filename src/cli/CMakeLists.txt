@@ -10,6 +10,7 @@ add_library(marionette_cli STATIC
   plot.cpp
   session_args.cpp
   solve_command.cpp
+  target_paths.cpp
 )
 target_include_directories(marionette_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 
