@@ -54,3 +54,18 @@ if(MARIONETTE_TESTS)
     COMMAND marionette_bench --benchmark_min_time=0 --benchmark_repetitions=1)
   set_tests_properties(bench_smoke PROPERTIES LABELS bench TIMEOUT 300)
 endif()
+
+# marionette_frame_bench: the window's whole frame (IK + draw at 800x600 on llvmpipe), headless
+if(TARGET marionette_headless)
+  add_executable(marionette_frame_bench frame_bench.cpp)
+  target_link_libraries(marionette_frame_bench PRIVATE marionette_headless benchmark::benchmark
+    marionette_warnings)
+  target_compile_definitions(marionette_frame_bench PRIVATE
+    MARIONETTE_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
+  set_target_properties(marionette_frame_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+  if(MARIONETTE_TESTS)
+    add_test(NAME frame_bench_smoke COMMAND marionette_frame_bench --benchmark_min_time=0
+      --benchmark_repetitions=1 --benchmark_filter=frame/arm2)
+    set_tests_properties(frame_bench_smoke PROPERTIES LABELS bench TIMEOUT 300)
+  endif()
+endif()

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Regenerates bench/RESULTS.md: times every operation in one process (Google Benchmark, medians
-# of 5 repetitions), counts instructions per operation under callgrind, and writes the tables.
+# of 5 repetitions), counts instructions per operation under callgrind, times the whole frame
+# (bench/frame_bench.cpp), measures memory (bench/memory.sh), and writes the tables.
 # Usage: bench/run_all.sh BUILD_DIR [--quick]   (./dev bench calls it; --quick: 1 repetition)
 set -euo pipefail
 build=${1:?usage: bench/run_all.sh BUILD_DIR [--quick]}
@@ -37,6 +38,22 @@ for op in $ops; do
   done
   echo "  $op done"
 done
+
+if [ -x "$build/marionette_frame_bench" ]; then
+  echo "marionette: the whole frame (IK + draw) per character"
+  "$build/marionette_frame_bench" --benchmark_repetitions="$reps" \
+    --benchmark_out="$out/frame.json" --benchmark_out_format=json | grep -E '_median' || true
+else
+  echo "marionette: no marionette_frame_bench (built without OSMesa): the frame table is skipped"
+  rm -f "$out/frame.json"
+fi
+if [ "$quick" = "--quick" ]; then
+  drag=30
+else
+  drag=600
+fi
+echo "marionette: memory (window under Xvfb; the drag session takes ${drag} s)"
+"$root/bench/memory.sh" "$build" "$out/memory.md" "$drag" || echo "marionette: memory not measured"
 
 python3 "$root/bench/write_results.py" "$out" "$root/bench/RESULTS.md"
 echo "marionette: wrote $root/bench/RESULTS.md"

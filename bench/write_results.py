@@ -114,7 +114,23 @@ def main():
                 lines.append(f"| {op} | {chain} | {fmt_ns(ours)} | {fmt_ns(kdl)} | {fmt_ns(pin_c)} | "
                              f"{fmt_ratio(kdl, ours)} | {fmt_ratio(pin_c, ours)} |")
         lines.append("")
-    for extra in ["frame.md", "memory.md"]:
+    frame_path = os.path.join(out_dir, "frame.json")
+    if os.path.exists(frame_path):
+        with open(frame_path) as f:
+            frames = [b for b in json.load(f)["benchmarks"] if b.get("aggregate_name") == "median"]
+        lines.append("## Whole frame (IK + draw at 800x600, llvmpipe)\n")
+        lines.append("bench/frame_bench.cpp: the posing window's frame, headless: 10 pins dragged along small "
+                     "circles, the window's IK steps per frame (PosingSession::update), then the scene and the "
+                     "panel drawn at 800x600 with 4x MSAA on OSMesa's llvmpipe and read back (the window does not "
+                     f"read back). Medians of {reps} repetitions, wall time per frame; the limit is 16 ms.\n")
+        lines.append("| character | frame (ms) | IK (ms) | draw + read back (ms) | pin error at the end (mm) |")
+        lines.append("|---|---|---|---|---|")
+        for b in frames:
+            name = b["run_name"].split("/")[1]
+            lines.append(f"| {name} | {b['real_time']:.2f} | {b['ik_ms']:.3f} | {b['draw_ms']:.2f} | "
+                         f"{b['residual_mm']:.1f} |")
+        lines.append("")
+    for extra in ["memory.md"]:
         path = os.path.join(out_dir, extra)
         if os.path.exists(path):
             lines.append(open(path).read().rstrip() + "\n")

@@ -264,9 +264,10 @@
     </visual>
   </link>
 
-  <!-- Marionette extension (other URDF readers ignore it): IK damping and the FK demo: the
-       arm sweeps around its ready pose (0, -45, 0, -135, 0, 90, 45 degrees), turning its hand -->
-  <marionette damping="0.003">
+  <!-- Marionette extension (other URDF readers ignore it): IK damping (from marionette
+       damping-study) and the FK demo: the arm sweeps around its ready pose (0, -45, 0, -135, 0,
+       90, 45 degrees), turning its hand -->
+  <marionette damping="0.0215">
     <animate joint="panda_joint1" amplitude="0.9" period="8"/>
     <animate joint="panda_joint2" amplitude="0.35" period="4" phase="1.5708" offset="-0.45"/>
     <animate joint="panda_joint3" amplitude="0.3" period="8" phase="1.5708"/>

@@ -242,9 +242,9 @@
     </visual>
   </link>
 
-  <!-- Marionette extension (other URDF readers ignore it): IK damping and the FK demo, a
-       pick-and-place sweep -->
-  <marionette damping="0.001">
+  <!-- Marionette extension (other URDF readers ignore it): IK damping (from marionette
+       damping-study) and the FK demo, a pick-and-place sweep -->
+  <marionette damping="0.0215">
     <animate joint="shoulder_pan_joint" amplitude="0.9" period="8"/>
     <animate joint="shoulder_lift_joint" amplitude="0.35" period="4" phase="1.5708" offset="-0.9"/>
     <animate joint="elbow_joint" amplitude="0.45" period="4" phase="1.5708" offset="1.3"/>

@@ -46,7 +46,10 @@ marionette_add_test(core_view_tests LABELS core SOURCES
   core/camera_test.cpp
   core/model_list_test.cpp
   core/picking_test.cpp
+  core/posing_session_animator_test.cpp
   core/posing_session_test.cpp
+  core/posing_session_skin_test.cpp
+  core/skin_test.cpp
 )
 # keyframe clips, their files, and BVH import / export
 marionette_add_test(core_animation_tests LABELS core SOURCES
@@ -54,11 +57,19 @@ marionette_add_test(core_animation_tests LABELS core SOURCES
   core/clip_file_test.cpp
   core/clip_test.cpp
 )
+# demo scripts (parser and runner, no GL) and the ffmpeg video encoder
+marionette_add_test(core_demo_tests LABELS core SOURCES
+  core/demo_runner_test.cpp
+  core/demo_script_test.cpp
+  core/video_encoder_test.cpp
+)
+target_compile_definitions(core_demo_tests PRIVATE MARIONETTE_DEMOS_DIR="${PROJECT_SOURCE_DIR}/demos")
 # its own binary: it replaces the global operator new to count allocations
 marionette_add_test(dls_alloc_test LABELS core SOURCES core/dls_alloc_test.cpp)
 
 marionette_add_test(cli_tests LABELS cli SOURCES
   cli/compare_command_test.cpp
+  cli/damping_study_command_test.cpp
   cli/export_bvh_command_test.cpp
   cli/fk_command_test.cpp
   cli/solve_command_test.cpp
@@ -75,7 +86,8 @@ function(marionette_add_gl_test name)
   cmake_parse_arguments(T "" "" "SOURCES;LIBS;LABELS;LOCK" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE marionette_test_support GTest::gtest_main marionette_warnings ${T_LIBS})
-  target_compile_definitions(${name} PRIVATE MARIONETTE_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")
+  target_compile_definitions(${name} PRIVATE MARIONETTE_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"
+                             MARIONETTE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   set(props LABELS "${T_LABELS}"
     ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp:print_suppressions=0")
   if(T_LOCK)
@@ -92,16 +104,20 @@ if(TARGET marionette_render)
 endif()
 if(TARGET marionette_headless)
   marionette_add_gl_test(headless_tests LABELS render LIBS marionette_headless SOURCES
+    headless/record_command_test.cpp
     headless/render_command_test.cpp
     render/golden_test.cpp
     render/renderer_test.cpp
   )
+  # the skin's shader against the CPU reference: its own process, its own OSMesa context
+  marionette_add_gl_test(skin_gpu_tests LABELS render LIBS marionette_headless SOURCES
+    render/skin_gpu_test.cpp)
 endif()
 if(TARGET marionette_app)
   marionette_add_gl_test(app_tests LABELS app LIBS marionette_app SOURCES app/frame_stats_test.cpp)
   # real windows under Xvfb: one at a time
   marionette_add_gl_test(window_e2e_tests LABELS app LOCK xvfb LIBS marionette_render SOURCES
-    app/window_e2e_test.cpp)
+    app/window_e2e_test.cpp app/window_skin_e2e_test.cpp)
 endif()
 
 # formatting is part of the suite, so CI checks it

@@ -23,6 +23,8 @@
 //     <animate joint="NAME" amplitude="A" period="P" phase="PH" offset="O"/>   (radians, metres)
 //   </marionette>
 // gives the recommended IK damping and the forward-kinematics animation (model.hpp's SineTerm).
+// Without a damping attribute the recommendation is 0.01 L^2, L the skeleton's characteristic
+// length (delta has units of length^2).
 //
 // Errors are one line "FILE:LINE: what was expected", LINE being the XML element's line: malformed
 // XML, a missing <robot>, unknown joint types, missing or unknown parent and child links, a link

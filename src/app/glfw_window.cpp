@@ -29,8 +29,10 @@ void keep_window_libraries_loaded() {
 #if defined(__SANITIZE_ADDRESS__)
   static const bool loaded = [] {
     for (const char* name :
-         {"libGL.so.1", "libX11-xcb.so.1", "libXcursor.so.1", "libXi.so.6", "libXinerama.so.1",
-          "libXrandr.so.2", "libXrender.so.1", "libXxf86vm.so.1", "libvulkan.so.1"})
+         {"libGL.so.1", "libGLX_mesa.so.0", "libglapi.so.0",
+          "/usr/lib/x86_64-linux-gnu/dri/swrast_dri.so", "libXext.so.6", "libXfixes.so.3",
+          "libX11-xcb.so.1", "libXcursor.so.1", "libXi.so.6", "libXinerama.so.1", "libXrandr.so.2",
+          "libXrender.so.1", "libXxf86vm.so.1", "libvulkan.so.1"})
       dlopen(name, RTLD_NOW | RTLD_LOCAL);
     return true;
   }();

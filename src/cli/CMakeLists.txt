@@ -3,6 +3,7 @@
 add_library(marionette_cli STATIC
   cli_values.cpp
   compare_command.cpp
+  damping_study_command.cpp
   export_bvh_command.cpp
   fk_command.cpp
   ik_protocol_command.cpp

@@ -14,10 +14,12 @@ Command fk_command();
 Command solve_command();
 Command export_bvh_command();
 Command compare_command();
+Command damping_study_command();
 Command ik_protocol_command();
 #ifdef MARIONETTE_HAVE_HEADLESS
 // src/headless: offscreen frames (OSMesa)
 Command render_command();
+Command record_command();
 Command demo_command();
 int render_demo(const std::filesystem::path& path, std::ostream& out, std::ostream& err);
 std::filesystem::path default_demo_path();
@@ -33,10 +35,10 @@ const std::vector<Command>& all_commands() {
 #ifdef MARIONETTE_HAVE_WINDOW
       window_command(),
 #endif
-      fk_command(),      solve_command(),       export_bvh_command(),
-      compare_command(), ik_protocol_command(),
+      fk_command(),      solve_command(),         export_bvh_command(),
+      compare_command(), damping_study_command(), ik_protocol_command(),
 #ifdef MARIONETTE_HAVE_HEADLESS
-      render_command(),  demo_command(),
+      render_command(),  record_command(),        demo_command(),
 #endif
   };
   return commands;
@@ -54,7 +56,7 @@ std::string main_help() {
       "Marionette: pose and animate articulated characters with forward and inverse kinematics.\n\n"
       "usage: marionette [COMMAND] [options]\n"
       "Without a command it opens the posing window (options as for 'window'); without a\n"
-      "display it renders the demo instead.\n\n"
+      "display it records the highlight demo to an MP4 instead.\n\n"
       "commands:\n";
   for (const Command& c : all_commands()) {
     out += "  " + c.name + std::string(c.name.size() < 10 ? 10 - c.name.size() : 1, ' ') +

@@ -75,6 +75,7 @@ std::vector<OptionSpec> session_options(bool model_required) {
        "orbit camera: angles in radians or with 'deg' (15deg), metres; target default: framed"},
       {"size", "WxH", "image or window size in pixels (default 800x600)"},
       {"com", "", "show the centre of mass"},
+      {"skin", "", "draw and pick the skinned mesh instead of the rigid links (S in the window)"},
   };
 }
 
@@ -136,6 +137,10 @@ Result<PosingSession> session_from_args(const ParsedArgs& args, const Viewport& 
     if (!applied) return make_error(applied.error());
   }
   session.set_show_com(args.has("com"));
+  if (args.has("skin")) {
+    Result<void> skin = session.set_skin_visible(true);
+    if (!skin) return make_error("--skin: " + skin.error());
+  }
   return session;
 }
 

@@ -8,6 +8,8 @@ add_library(marionette_core STATIC
   clip.cpp
   clip_file.cpp
   constraints.cpp
+  demo_runner.cpp
+  demo_script.cpp
   dls.cpp
   end_effectors.cpp
   file_io.cpp
@@ -22,6 +24,8 @@ add_library(marionette_core STATIC
   picking.cpp
   posing_session.cpp
   skeleton.cpp
+  skin.cpp
+  skin_deform.cpp
   solvers/ccd.cpp
   solvers/dls_solver.cpp
   solvers/fabrik.cpp
@@ -34,6 +38,7 @@ add_library(marionette_core STATIC
   svd.cpp
   text.cpp
   urdf_import.cpp
+  video_encoder.cpp
   walk.cpp
 )
 target_include_directories(marionette_core PUBLIC ${PROJECT_SOURCE_DIR}/include)

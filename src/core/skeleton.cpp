@@ -10,6 +10,9 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 // Axes shorter than this (metres or unitless) are rejected as zero-length.
 constexpr double kMinAxisLength = 1e-9;
+// An axis whose length is within this of 1 is unit already: normalising it again could change its
+// last bits (and format_model's text would change when read back).
+constexpr double kUnitAxisSlack = 1e-15;
 // Lower bound of characteristic_length(), metres: keeps caps and framing sane for a point model.
 constexpr double kMinCharacteristicLength = 1e-3;
 
@@ -251,7 +254,8 @@ Result<Skeleton> Skeleton::create(std::string name, std::vector<JointDesc> joint
       const double len = norm(d.axis);
       if (!std::isfinite(len)) return joint_error(d.name, "axis is not finite");
       if (len < kMinAxisLength) return joint_error(d.name, "axis has zero length");
-      d.axis /= len;
+      // a unit axis (to rounding) is kept as given, so a model written and read back is the same
+      if (std::abs(len - 1.0) > kUnitAxisSlack) d.axis /= len;
     } else {
       d.axis = Vec3(0.0);
     }

@@ -28,6 +28,9 @@ using tinyxml2::XMLElement;
 
 // Links and joints beyond this are rejected rather than built (no robot needs it).
 constexpr int kMaxLinks = 100000;
+// Without <marionette damping>: delta = this * L^2, L the characteristic length (delta has units
+// of length^2; marionette damping-study finds about 0.005 to 0.04 L^2 for the bundled arms)
+constexpr double kDampingPerSquareLength = 0.01;
 // Below this, cos(pitch) is treated as 0 when turning a rotation back into roll-pitch-yaw.
 constexpr double kGimbalLockCosine = 1e-9;
 // Normalisation rounds for stable_unit (it settles in at most three in practice).
@@ -243,6 +246,7 @@ class UrdfParser {
       return fail(extra->GetLineNum(), "expected one <robot> element, got a second top-level <" +
                                            std::string(extra->Name()) + ">");
     if (const char* name = robot->Attribute("name")) name_ = name;
+    if (!is_valid_utf8(name_)) return fail(robot->GetLineNum(), "robot name is not valid UTF-8");
 
     // named materials: top-level ones first, then those defined inside visuals (usable anywhere)
     for (const XMLElement* m = robot->FirstChildElement("material"); m;
@@ -454,6 +458,7 @@ class UrdfParser {
   bool parse_extension(const XMLElement* ext) {
     if (ext->Attribute("damping")) {
       if (!positive_attribute(ext, "damping", damping_)) return false;
+      damping_given_ = true;
     }
     for (const XMLElement* a = ext->FirstChildElement(); a; a = a->NextSiblingElement()) {
       if (std::string_view(a->Name()) != "animate")
@@ -639,7 +644,8 @@ class UrdfParser {
     }
     Model model(std::move(skeleton).value());
     model.source = std::string(file_);
-    model.damping = damping_;
+    const double size = model.skeleton.characteristic_length();
+    model.damping = damping_given_ ? damping_ : kDampingPerSquareLength * size * size;
     for (const PendingAnimation& a : animation_) {
       SineTerm t = a.term;
       const int link = joints_[joint_index_.at(a.joint)].child;
@@ -669,6 +675,7 @@ class UrdfParser {
   std::string error_;
   std::string name_;
   double damping_ = Model::kDefaultDamping;
+  bool damping_given_ = false;  // <marionette damping>; else scaled to the robot's size
   std::map<std::string, Material, std::less<>> materials_;
   std::vector<UrdfLink> links_;
   std::vector<UrdfJoint> joints_;

@@ -1,4 +1,5 @@
-// The demo shown when there is no display: for now one PNG of the first bundled character.
+// The demo shown when there is no display: the highlight demo script (demos/highlight.demo)
+// rendered offscreen to an MP4.
 #pragma once
 
 #include <filesystem>
@@ -6,10 +7,11 @@
 
 namespace marionette::cli {
 
-// Renders the demo to `path` and prints where it went; returns the exit status.
+// Renders the highlight demo to the video `path` and prints where it went; returns the exit
+// status (1 with one line if OSMesa or ffmpeg is missing or fails).
 int render_demo(const std::filesystem::path& path, std::ostream& out, std::ostream& err);
 
-// Where the demo goes by default: marionette-demo.png in the temporary directory.
+// Where the demo goes by default: marionette-demo.mp4 in the temporary directory.
 std::filesystem::path default_demo_path();
 
 }  // namespace marionette::cli

@@ -52,11 +52,12 @@ Command render_command() {
   return {"render",
           "draw one frame as the posing window would, without a window (OSMesa), to PNG",
           "marionette render --model FILE [--q a,b,...] [--pin ...] [--camera yaw,pitch,distance]\n"
-          "                         [--size WxH] [--ui] --out frame.png",
+          "                         [--size WxH] [--skin] [--ui] --out frame.png",
           "Draws the character at a pose with the window's renderer and shaders into an\n"
           "offscreen OSMesa context and writes a PNG. Pins are drawn in inverse-kinematics mode\n"
           "(the default when --pin is given), as markers at the body point and the target with a\n"
-          "line between them. The camera defaults to the window's framing of the model.",
+          "line between them. The camera defaults to the window's framing of the model. --skin\n"
+          "draws the skinned mesh (linear blend skinning) instead of the rigid links.",
           options,
           run};
 }

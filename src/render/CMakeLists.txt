@@ -28,6 +28,7 @@ add_library(marionette_render STATIC
   panel.cpp
   renderer.cpp
   shader.cpp
+  skin_gpu.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/shader_sources.cpp
 )
 target_include_directories(marionette_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}

@@ -10,6 +10,7 @@
 #include "gl.hpp"
 #include "mesh.hpp"
 #include "shader.hpp"
+#include "skin_gpu.hpp"
 
 namespace marionette::render {
 namespace {
@@ -30,6 +31,8 @@ constexpr float kShadowOpacity = 0.34f;
 constexpr float kBlobStrength = 0.35f;  // darkening of the soft contact shadow at its centre
 // the floor extends this many characteristic lengths from the root, then fades out
 constexpr double kFloorHalfSize = 3.0;
+// the skin reaches a little beyond the link shapes (fillets at the joints), characteristic lengths
+constexpr double kSkinBoundsMargin = 0.03;
 
 // --- tessellation of the unit primitives: llvmpipe's cost is mostly triangles, so shapes that
 // look small get a coarse mesh, and shadows (flattened and blurred) always do ---
@@ -59,6 +62,7 @@ const glm::vec4 kTargetColor(1.0, 0.83, 0.26, 1.0);
 const glm::vec4 kPinLineColor(1.0, 0.90, 0.60, 0.85);
 const glm::vec4 kComColor(0.97, 0.97, 0.97, 1.0);
 const glm::vec4 kComLineColor(0.97, 0.97, 0.97, 0.45);
+const glm::vec4 kSupportColor(0.45, 0.95, 0.55, 0.9);
 
 enum MarkerKind { kDisc = 0, kLine = 1, kComSymbol = 2 };
 
@@ -115,6 +119,9 @@ double decade_below(double x) {
 
 struct Renderer::Impl {
   Program mesh, background, floor, floor_shadow, shadow, overlay, composite;
+  Program skin, skin_shadow;
+  std::unique_ptr<SkinGpu> skin_gpu;  // the last skin drawn, uploaded
+  std::vector<Rigid> bones;           // its bone transforms, per frame
   // a primitive's meshes at both levels of detail
   struct Level {
     Mesh sphere, cylinder, tube;
@@ -145,6 +152,7 @@ struct Renderer::Impl {
   bool env_valid = false;
 
   ~Impl() {
+    skin_gpu.reset();
     release_targets();
     if (empty_vao) glDeleteVertexArrays(1, &empty_vao);
     if (overlay_vao) glDeleteVertexArrays(1, &overlay_vao);
@@ -217,9 +225,11 @@ struct Renderer::Impl {
     return true;
   }
 
-  // Draws every shape of every link with `program` bound; lit shapes get colour, highlight and a
-  // level of detail by their size on screen, shadows the coarse meshes.
-  void draw_shapes(const Scene& scene, const Program& program, bool lit) const {
+  // Draws every shape of every link with `program` bound (only the skin's rigid shapes if `skin`);
+  // lit shapes get colour, highlight and a level of detail by their size on screen, shadows the
+  // coarse meshes.
+  void draw_shapes(const Scene& scene, const Program& program, bool lit,
+                   const SkinMesh* skin = nullptr) const {
     const GLint world_loc = program.uniform("u_world_from_mesh");
     const GLint normal_loc = lit ? program.uniform("u_normal_matrix") : -1;
     const GLint color_loc = lit ? program.uniform("u_color") : -1;
@@ -243,7 +253,9 @@ struct Renderer::Impl {
     };
     for (int i = 0; i < s.link_count(); ++i) {
       if (lit) GL_CHECK(glUniform1f(highlight_loc, i == scene.highlight_link ? 1.0f : 0.0f));
-      for (const Shape& shape : s.link(i).shapes) {
+      for (int k = 0; k < static_cast<int>(s.link(i).shapes.size()); ++k) {
+        if (skin && !is_rigid_shape(*skin, i, k)) continue;
+        const Shape& shape = s.link(i).shapes[static_cast<std::size_t>(k)];
         const Rigid placed = scene.pose->world_from_body[i] * shape.body_from_shape;
         const Mat4 world_from_shape = placed.to_mat4();
         const Vec3& h = shape.half_size;
@@ -324,6 +336,17 @@ struct Renderer::Impl {
         add_marker(tested, a.pixel, da, kPinPointColor, kPinPointRadius + grow, 0.0f, kDisc);
       }
     }
+    // the support polygon: its edges and corners on the floor
+    for (std::size_t i = 0; i < scene.support.size(); ++i) {
+      const Vec3& a = scene.support[i];
+      const Vec3& b = scene.support[(i + 1) % scene.support.size()];
+      const Projection pa = world_to_pixel(cam, scene.viewport, a);
+      const Projection pb = world_to_pixel(cam, scene.viewport, b);
+      if (!pa.in_front || !pb.in_front) continue;
+      if (scene.support.size() > 1)
+        add_line(tested, pa.pixel, pb.pixel, depth_of(a), depth_of(b), kSupportColor);
+      add_marker(tested, pa.pixel, depth_of(a), kSupportColor, 2.5f, 0.0f, kDisc);
+    }
     if (scene.show_com) {
       const Vec3 com = center_of_mass(s, pose);
       const Vec3 floor_point(com.x, com.y, 0.0);
@@ -369,6 +392,14 @@ Result<std::unique_ptr<Renderer>> Renderer::create() {
     if (!p) return make_error(p.error());
     *b.program = std::move(p).value();
   }
+  Result<Program> skin = Program::build("skin.vert", "skin.frag");
+  if (!skin) return make_error(skin.error());
+  impl->skin = std::move(skin).value();
+  Result<Program> skin_shadow = Program::build("skin_shadow.vert", "shadow.frag");
+  if (!skin_shadow) return make_error(skin_shadow.error());
+  impl->skin_shadow = std::move(skin_shadow).value();
+  SkinGpu::bind_bones_block(impl->skin);
+  SkinGpu::bind_bones_block(impl->skin_shadow);
   impl->cube = Mesh(make_cube());
   for (auto [level, slices] :
        {std::pair{&impl->fine, kFineSlices}, {&impl->coarse, kCoarseSlices}}) {
@@ -488,10 +519,23 @@ void Renderer::draw(const Scene& scene, unsigned target_framebuffer) {
   GL_CHECK(glBindFramebuffer(GL_DRAW_FRAMEBUFFER, target_framebuffer));
   GL_CHECK(glBlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST));
 
+  // the skin, uploaded when it is a new one, and its bones for this pose
+  const bool skinned = posed && scene.skin;
+  if (skinned) {
+    if (!r.skin_gpu || r.skin_gpu->serial() != scene.skin->serial)
+      r.skin_gpu = std::make_unique<SkinGpu>(*scene.skin);
+    skin_bone_transforms(*scene.skeleton, *scene.pose, r.bones);
+    r.skin_gpu->set_bones(r.bones);
+  }
+
   if (posed) {
     // the shadow map: the shapes flattened from four light directions, on a square of floor
     // around the character and where its shadow falls
-    const Aabb bounds = posed_bounds(*scene.skeleton, *scene.pose);
+    Aabb bounds = posed_bounds(*scene.skeleton, *scene.pose);
+    if (skinned) {
+      bounds.lo -= Vec3(kSkinBoundsMargin * size);
+      bounds.hi += Vec3(kSkinBoundsMargin * size);
+    }
     const Vec3 c = bounds.center();
     const Vec3 half = 0.5 * (bounds.hi - bounds.lo);
     const double reach = std::max(bounds.hi.z, 0.0) * (glm::length(shadow_slope) + kShadowSpread);
@@ -505,18 +549,27 @@ void Renderer::draw(const Scene& scene, unsigned target_framebuffer) {
     GL_CHECK(glViewport(0, 0, kShadowMapSize, kShadowMapSize));
     GL_CHECK(glClearColor(0, 0, 0, 0));
     GL_CHECK(glClear(GL_COLOR_BUFFER_BIT));
-    const Program& sh = r.shadow;
-    GL_CHECK(glUseProgram(sh.id()));
     const glm::mat4 mf = to_float(map_from_world);
-    GL_CHECK(glUniformMatrix4fv(sh.uniform("u_map_from_world"), 1, GL_FALSE, glm::value_ptr(mf)));
-    for (int k = 0; k < kShadowPasses; ++k) {
-      // a Vogel disc of directions: even coverage for any number of passes
-      const double radius = kShadowSpread * std::sqrt((k + 0.5) / kShadowPasses);
-      const double angle = k * 2.39996322972865332;  // the golden angle, radians
-      const Vec3 slope = shadow_slope + Vec3(radius * std::cos(angle), radius * std::sin(angle), 0);
-      GL_CHECK(glUniform2f(sh.uniform("u_slope"), float(slope.x), float(slope.y)));
-      GL_CHECK(glColorMask(k == 0, k == 1, k == 2, k == 3));
-      r.draw_shapes(scene, sh, false);
+    // the skin's pass (skinned), then the shapes' (all of them, or the skin's rigid ones)
+    const bool shapes = !skinned || !scene.skin->rigid_shapes.empty();
+    for (const Program* sh : {skinned ? &r.skin_shadow : nullptr, shapes ? &r.shadow : nullptr}) {
+      if (!sh) continue;
+      GL_CHECK(glUseProgram(sh->id()));
+      GL_CHECK(
+          glUniformMatrix4fv(sh->uniform("u_map_from_world"), 1, GL_FALSE, glm::value_ptr(mf)));
+      for (int k = 0; k < kShadowPasses; ++k) {
+        // a Vogel disc of directions: even coverage for any number of passes
+        const double radius = kShadowSpread * std::sqrt((k + 0.5) / kShadowPasses);
+        const double angle = k * 2.39996322972865332;  // the golden angle, radians
+        const Vec3 slope =
+            shadow_slope + Vec3(radius * std::cos(angle), radius * std::sin(angle), 0);
+        GL_CHECK(glUniform2f(sh->uniform("u_slope"), float(slope.x), float(slope.y)));
+        GL_CHECK(glColorMask(k == 0, k == 1, k == 2, k == 3));
+        if (sh == &r.skin_shadow)
+          r.skin_gpu->draw();
+        else
+          r.draw_shapes(scene, *sh, false, skinned ? scene.skin : nullptr);
+      }
     }
     GL_CHECK(glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE));
 
@@ -590,15 +643,23 @@ void Renderer::draw(const Scene& scene, unsigned target_framebuffer) {
       GL_CHECK(glDepthFunc(GL_LEQUAL));
       GL_CHECK(glEnable(GL_CULL_FACE));
       GL_CHECK(glCullFace(GL_BACK));
-      const Program& me = r.mesh;
-      GL_CHECK(glUseProgram(me.id()));
-      GL_CHECK(
-          glUniformMatrix4fv(me.uniform("u_view_projection"), 1, GL_FALSE, glm::value_ptr(vpf)));
-      const glm::vec3 eye(cam.eye());
-      GL_CHECK(glUniform3fv(me.uniform("u_eye"), 1, glm::value_ptr(eye)));
-      GL_CHECK(glUniform3f(me.uniform("u_key_dir"), float(key.x), float(key.y), float(key.z)));
-      GL_CHECK(glUniform3f(me.uniform("u_fill_dir"), float(fill.x), float(fill.y), float(fill.z)));
-      r.draw_shapes(scene, me, true);
+      for (const Program* me : {skinned ? &r.skin : nullptr, shapes ? &r.mesh : nullptr}) {
+        if (!me) continue;
+        GL_CHECK(glUseProgram(me->id()));
+        GL_CHECK(
+            glUniformMatrix4fv(me->uniform("u_view_projection"), 1, GL_FALSE, glm::value_ptr(vpf)));
+        const glm::vec3 eye(cam.eye());
+        GL_CHECK(glUniform3fv(me->uniform("u_eye"), 1, glm::value_ptr(eye)));
+        GL_CHECK(glUniform3f(me->uniform("u_key_dir"), float(key.x), float(key.y), float(key.z)));
+        GL_CHECK(
+            glUniform3f(me->uniform("u_fill_dir"), float(fill.x), float(fill.y), float(fill.z)));
+        if (me == &r.skin) {
+          GL_CHECK(glUniform1i(me->uniform("u_highlight_bone"), scene.highlight_link));
+          r.skin_gpu->draw();
+        } else {
+          r.draw_shapes(scene, *me, true, skinned ? scene.skin : nullptr);
+        }
+      }
       GL_CHECK(glDisable(GL_CULL_FACE));
 
       // markers: the parts behind the character faint, then the visible parts, then those
@@ -663,7 +724,10 @@ Scene scene_of(const PosingSession& session) {
   s.pins = session.pins();
   s.show_pins = session.mode() == PoseMode::kInverse;
   s.show_com = session.show_com();
+  if (session.balance() != BalanceMode::kOff)
+    for (const Point2& p : session.support()) s.support.emplace_back(p.x, p.y, 0.0);
   s.highlight_link = session.hovered_link();
+  s.skin = session.skin_visible() ? session.skin() : nullptr;
   s.hot_pin = session.dragged_pin() >= 0 ? session.dragged_pin() : session.hovered_pin();
   return s;
 }

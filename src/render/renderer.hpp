@@ -14,6 +14,7 @@
 #include "marionette/constraints.hpp"
 #include "marionette/posing_session.hpp"
 #include "marionette/result.hpp"
+#include "marionette/skin.hpp"
 
 namespace marionette::render {
 
@@ -27,8 +28,12 @@ struct Scene {
   bool show_pins = false;
   bool show_joints = true;
   bool show_com = false;
-  int highlight_link = -1;  // lifted toward white (the link under the cursor), -1 for none
-  int hot_pin = -1;         // drawn larger (hovered or being dragged), -1 for none
+  std::vector<Vec3> support;  // the support polygon's corners on the floor (balance), in order
+  int highlight_link = -1;    // lifted toward white (the link under the cursor), -1 for none
+  int hot_pin = -1;           // drawn larger (hovered or being dragged), -1 for none
+  // When set (it must outlive draw()), the skin is drawn, deformed by the pose (linear blend
+  // skinning in shaders/skin.vert), instead of the link shapes.
+  const SkinMesh* skin = nullptr;
 };
 
 // The scene the posing window shows for a session: pins in inverse mode, hover highlights.

@@ -48,7 +48,8 @@ std::string shader_log_error(const std::string& name, const std::string& log) {
   return "shaders/" + name + ": " + line;
 }
 
-Result<Program> Program::build(const std::string& vertex_name, const std::string& fragment_name) {
+Result<Program> Program::build(const std::string& vertex_name, const std::string& fragment_name,
+                               std::span<const char* const> feedback_varyings) {
   Result<GLuint> vs = compile(vertex_name, GL_VERTEX_SHADER);
   if (!vs) return make_error(vs.error());
   Result<GLuint> fs = compile(fragment_name, GL_FRAGMENT_SHADER);
@@ -59,6 +60,9 @@ Result<Program> Program::build(const std::string& vertex_name, const std::string
   const GLuint program = glCreateProgram();
   GL_CHECK(glAttachShader(program, *vs));
   GL_CHECK(glAttachShader(program, *fs));
+  if (!feedback_varyings.empty())
+    GL_CHECK(glTransformFeedbackVaryings(program, static_cast<GLsizei>(feedback_varyings.size()),
+                                         feedback_varyings.data(), GL_INTERLEAVED_ATTRIBS));
   GL_CHECK(glLinkProgram(program));
   glDeleteShader(*vs);
   glDeleteShader(*fs);

@@ -1,6 +1,7 @@
 // A linked GLSL program built from two embedded shaders (shaders/NAME.vert, shaders/NAME.frag).
 #pragma once
 
+#include <span>
 #include <string>
 
 #include "gl.hpp"
@@ -15,8 +16,10 @@ std::string shader_log_error(const std::string& name, const std::string& log);
 class Program {
  public:
   // Compiles and links; a failure is one line naming the shader file and line, as the driver
-  // reported it: "shaders/mesh.frag:12: error: 'foo' undeclared".
-  static Result<Program> build(const std::string& vertex_name, const std::string& fragment_name);
+  // reported it: "shaders/mesh.frag:12: error: 'foo' undeclared". Vertex outputs named in
+  // feedback_varyings are captured by transform feedback, interleaved, in that order.
+  static Result<Program> build(const std::string& vertex_name, const std::string& fragment_name,
+                               std::span<const char* const> feedback_varyings = {});
 
   Program() = default;
   Program(Program&& other) noexcept : id_(other.id_) { other.id_ = 0; }

@@ -8,6 +8,7 @@
 
 #include "image.hpp"
 #include "json_reader.hpp"
+#include "marionette/clip_file.hpp"
 #include "marionette/file_io.hpp"
 #include "marionette/picking.hpp"
 #include "marionette/text.hpp"
@@ -228,6 +229,114 @@ TEST_F(WindowEndToEnd, RightClickRemovesAPinAndTheWindowQuitsCleanly) {
   EXPECT_EQ((*doc)["mode"].string, "ik");
   EXPECT_EQ((*doc)["pins"].size(), 0u) << *text;
   EXPECT_GT((*doc)["frames"].number, 3);
+}
+
+TEST_F(WindowEndToEnd, KeysStoredWithKPlayBackInterpolatedWithP) {
+  // the chain at rest: K stores key 1 at 0 s (the playhead moves on by --key-step), a drag of
+  // its tip poses it, K stores key 2 at 4 s, P plays from 0 s; on exit the pose must be the clip
+  // sampled at the playhead, strictly between the two keys; Ctrl+S saved the clip
+  const Model chain = test::load_bundled("chain10.model");
+  const Skeleton& s = chain.skeleton;
+  const Pose rest(s);
+  const OrbitCamera camera = default_camera(chain, kWindow);
+  const int tip = s.find_link("link10");
+  const Vec2 press =
+      whole(world_to_pixel(camera, kWindow, point_world(rest, tip, {0, -0.0215, 0.12})).pixel);
+  ASSERT_EQ(pick_pixel(s, rest, camera, kWindow, press).link, tip);
+  const Vec2 release = press + Vec2(-120, 40);
+  std::string drag;
+  constexpr int kSteps = 6;
+  for (int i = 1; i <= kSteps; ++i)
+    drag += "xdotool mousemove --window $WID " +
+            pixel(whole(press + (release - press) * (i / double(kSteps)))) + "\nsleep 0.1\n";
+  const std::string actions =
+      "xdotool mousemove --window $WID 780 580\n"
+      "xdotool windowfocus $WID\n"
+      "sleep 0.3\n"
+      "xdotool key r\nsleep 0.5\n"
+      "xdotool key k\nsleep 0.4\n"
+      "xdotool mousemove --window $WID " +
+      pixel(press) + "\nsleep 0.4\nxdotool mousedown 1\nsleep 0.3\n" + drag +
+      "xdotool mouseup 1\nsleep 2\n"
+      "xdotool mousemove --window $WID 780 580\nsleep 0.3\n"
+      "xdotool key k\nsleep 0.4\n"
+      "xdotool key ctrl+s\nsleep 0.4\n"
+      "xdotool key p\nsleep 1.5\n"
+      "xdotool key Escape\n";
+  const std::string state_path = dir_ + "/state.json";
+  const std::string clip_path = dir_ + "/chain.clip";
+  const test::CommandResult r =
+      run_window("--model chain10 --mode ik --key-step 4 --clip " + clip_path + " --autosave-dir " +
+                     dir_ + "/autosave --state-out " + state_path,
+                 actions);
+  const std::string app_err =
+      read_file(dir_ + "/app.err").ok() ? *read_file(dir_ + "/app.err") : "";
+  ASSERT_NE(r.out.find("exit=0"), std::string::npos) << r.out << r.err << app_err;
+  EXPECT_EQ(app_err, "");
+
+  Result<std::string> text = read_file(state_path);
+  ASSERT_TRUE(text.ok()) << text.error();
+  const auto doc = test::parse_json(*text);
+  ASSERT_TRUE(doc.has_value()) << *text;
+  const test::JsonValue& st = *doc;
+  const test::JsonValue& keys = st["clip"]["keys"];
+  ASSERT_EQ(keys.size(), 2u) << *text;
+  EXPECT_EQ(keys[0]["time"].number, 0.0);
+  EXPECT_EQ(keys[1]["time"].number, 4.0);
+  EXPECT_TRUE(st["playing"].boolean) << *text;
+  const std::vector<double> a = keys[0]["q"].numbers(), b = keys[1]["q"].numbers();
+  ASSERT_EQ(a.size(), 10u);
+  ASSERT_EQ(b.size(), 10u);
+  // the drag made the two keys differ
+  double apart = 0.0;
+  for (std::size_t k = 0; k < a.size(); ++k) apart = std::max(apart, std::abs(b[k] - a[k]));
+  ASSERT_GT(apart, 0.05) << "the drag did not pose the chain";
+  // the pose is the clip at the playhead, between the keys (chain10's joints interpolate linearly)
+  const double t = st["playhead"].number;
+  EXPECT_GT(t, 0.2);
+  EXPECT_LT(t, 3.8);
+  const std::vector<double> q = st["q"].numbers();
+  ASSERT_EQ(q.size(), 10u);
+  double from_a = 0.0, from_b = 0.0;
+  for (std::size_t k = 0; k < q.size(); ++k) {
+    EXPECT_NEAR(q[k], a[k] + (t / 4.0) * (b[k] - a[k]), 1e-6) << "DOF " << k;
+    from_a = std::max(from_a, std::abs(q[k] - a[k]));
+    from_b = std::max(from_b, std::abs(q[k] - b[k]));
+  }
+  EXPECT_GT(from_a, 0.05 * apart);
+  EXPECT_GT(from_b, 0.05 * apart);
+
+  // Ctrl+S wrote the clip, so nothing was left to autosave
+  Result<Clip> saved = load_clip_file(clip_path, &s);
+  ASSERT_TRUE(saved.ok()) << saved.error();
+  EXPECT_EQ(saved->keys.size(), 2u);
+  EXPECT_FALSE(st["clip"]["modified"].boolean);
+  EXPECT_FALSE(std::filesystem::exists(dir_ + "/autosave/chain10.clip"));
+}
+
+TEST_F(WindowEndToEnd, CtrlZUndoesKeysCtrlShiftZRedoesAndAFailedLoadChangesNothing) {
+  // three keys with K, two undone with Ctrl+Z, one redone with Ctrl+Shift+Z; then Ctrl+O of a
+  // clip file that does not exist: the clip stays and the status line says why
+  const std::string state_path = dir_ + "/state.json";
+  const test::CommandResult r =
+      run_window("--model chain10 --mode ik --clip " + dir_ + "/missing.clip --autosave-dir " +
+                     dir_ + "/autosave --state-out " + state_path,
+                 "xdotool mousemove --window $WID 780 580\nxdotool windowfocus $WID\nsleep 0.3\n"
+                 "xdotool key k\nsleep 0.2\nxdotool key k\nsleep 0.2\nxdotool key k\nsleep 0.2\n"
+                 "xdotool key ctrl+z\nsleep 0.2\nxdotool key ctrl+z\nsleep 0.2\n"
+                 "xdotool key ctrl+shift+z\nsleep 0.2\nxdotool key ctrl+o\nsleep 0.3\n"
+                 "xdotool key Escape\n");
+  ASSERT_NE(r.out.find("exit=0"), std::string::npos) << r.out << r.err;
+  Result<std::string> text = read_file(state_path);
+  ASSERT_TRUE(text.ok()) << text.error();
+  const auto doc = test::parse_json(*text);
+  ASSERT_TRUE(doc.has_value()) << *text;
+  const test::JsonValue& st = *doc;
+  EXPECT_EQ(st["clip"]["keys"].size(), 2u) << *text;
+  EXPECT_EQ(st["redo_depth"].number, 1) << *text;
+  EXPECT_NE(st["status"].string.find("missing.clip"), std::string::npos) << *text;
+  // the unsaved clip went to the recovery file on exit
+  EXPECT_TRUE(std::filesystem::exists(dir_ + "/autosave/chain10.clip"));
 }
 
 }  // namespace

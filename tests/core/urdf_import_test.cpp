@@ -357,6 +357,31 @@ TEST(UrdfImport, NumberAndGeometryErrors) {
             "bad.urdf:3: <mass value> must not be negative, got '-2'");
 }
 
+// Without <marionette damping> the recommendation scales with the robot's size squared (delta has
+// units of length^2), so a robot twice as large gets four times the damping.
+TEST(UrdfImport, DampingWithoutTheExtensionScalesWithSizeSquared) {
+  auto robot_of_size = [](double s) {
+    const std::string len = std::to_string(s), radius = std::to_string(0.1 * s);
+    return parse_urdf(std::string(kHead) +
+                          "  <link name='a'/>\n"
+                          "  <link name='b'><visual><geometry><sphere radius='" +
+                          radius +
+                          "'/></geometry></visual></link>\n"
+                          "  <joint name='j' type='continuous'><parent link='a'/><child link='b'/>"
+                          "<origin xyz='0 0 " +
+                          len + "'/></joint>\n</robot>\n",
+                      "scaled.urdf");
+  };
+  const Result<Model> small = robot_of_size(1.0), large = robot_of_size(2.0);
+  ASSERT_TRUE(small) << small.error();
+  ASSERT_TRUE(large) << large.error();
+  const double l = small->skeleton.characteristic_length();
+  EXPECT_GT(l, 1.0);  // the joint offset plus the sphere
+  EXPECT_NEAR(small->damping, 0.01 * l * l, 1e-12);
+  EXPECT_NEAR(large->damping / small->damping, 4.0, 1e-9);
+  EXPECT_NE(small->damping, Model::kDefaultDamping);
+}
+
 TEST(UrdfImport, ExtensionErrors) {
   const std::string robot = std::string(kHead) +
                             "  <link name='a'/><link name='b'/>\n"

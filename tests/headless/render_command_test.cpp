@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include "image.hpp"
+#include "marionette/video_encoder.hpp"
 #include "run_command.hpp"
 
 namespace marionette {
@@ -84,25 +85,27 @@ TEST_F(RenderCommand, UnwritableOutputIsAFailure) {
   EXPECT_NE(r.err.find("x.png"), std::string::npos) << r.err;
 }
 
-TEST_F(RenderCommand, DemoCommandWritesTheFirstCharacter) {
-  const auto r = run_command(marionette_exe() + " demo --out " + out("demo.png"));
+TEST_F(RenderCommand, DemoCommandWritesTheHighlightVideo) {
+  if (!marionette::program_on_path("ffmpeg")) GTEST_SKIP() << "ffmpeg not installed";
+  const auto r = run_command(marionette_exe() + " demo --size 160x120 --out " + out("demo.mp4"));
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_NE(r.out.find(out("demo.png")), std::string::npos) << r.out;
-  EXPECT_TRUE(render::read_png(out("demo.png")).ok());
+  EXPECT_EQ(r.out, "marionette: demo video written to " + out("demo.mp4") + " (160x120, from " +
+                       std::string(MARIONETTE_SOURCE_DIR) + "/demos/highlight.demo)\n");
+  EXPECT_GT(std::filesystem::file_size(out("demo.mp4")), 1000u);
 }
 
-TEST_F(RenderCommand, WithoutADisplayTheDefaultSaysSoAndRendersTheDemo) {
+TEST_F(RenderCommand, WithoutADisplayTheDefaultSaysSoAndRecordsTheDemo) {
+  if (!marionette::program_on_path("ffmpeg")) GTEST_SKIP() << "ffmpeg not installed";
   const auto r = run_command("env -u DISPLAY TMPDIR=" + dir_ + " " + marionette_exe());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(
       r.out.rfind("marionette: no display (DISPLAY is not set): rendering the demo instead\n", 0),
       0u)
       << r.out;
-  EXPECT_NE(r.out.find(dir_ + "/marionette-demo.png"), std::string::npos) << r.out;
-  const Result<render::Image> image = render::read_png(dir_ + "/marionette-demo.png");
-  ASSERT_TRUE(image.ok()) << image.error();
-  EXPECT_EQ(image->width, 800);
-  EXPECT_EQ(image->height, 600);
+  EXPECT_NE(r.out.find("demo video written to " + dir_ + "/marionette-demo.mp4 (800x600"),
+            std::string::npos)
+      << r.out;
+  EXPECT_GT(std::filesystem::file_size(dir_ + "/marionette-demo.mp4"), 1000u);
 }
 
 TEST_F(RenderCommand, HelpListsTheOptions) {

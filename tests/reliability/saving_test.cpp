@@ -1,8 +1,9 @@
 // Saving never loses work: every writer that exists (save_model_file, save_clip_file,
-// save_bvh_file, `marionette export-bvh --out`, and the PNG frames of `marionette render --out` and
-// `marionette demo --out`) goes through write_file_atomic (a temporary beside the file, then a
-// rename), so a full disk or an unwritable path gives one line and leaves the old file whole, with
-// no temporary behind.
+// save_bvh_file, `marionette export-bvh --out`, and the PNG frame of `marionette render --out`)
+// goes through write_file_atomic (a temporary beside the file, then a rename), so a full disk or an
+// unwritable path gives one line and leaves the old file whole, with no temporary behind. (The
+// videos of `marionette record` and `marionette demo` are written by ffmpeg under a temporary name
+// and renamed the same way; tests/headless/record_command_test.cpp checks them.)
 //
 // A full disk is simulated with the file size limit (RLIMIT_FSIZE: write() fails with EFBIG once
 // the temporary reaches the limit; SIGXFSZ ignored so write() returns the error), which works for
@@ -182,11 +183,6 @@ std::vector<CommandWriter> command_writers() {
                 "/arm2.model --size 320x240 --out " + out;
        },
        1, "marionette render: ", true},
-      {"demo_png",
-       [](const std::string&, const std::string& out) {
-         return test::marionette_exe() + " demo --out " + out;
-       },
-       1, "marionette demo: ", true},
   };
 }
 

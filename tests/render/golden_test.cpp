@@ -27,6 +27,13 @@ constexpr double kGoldenTime = 1.0;
 constexpr double kMaxMeanDifference = 1.0;  // mean |difference| per channel, 0..255
 constexpr int kPixelThreshold = 32;         // a pixel differs if a channel differs by more
 constexpr double kMaxDifferingFraction = 0.005;
+// The skinned hand's pose (20 DOF, radians): wrist, then per finger spread, base, middle, tip
+// (index, middle, ring, little), then the thumb's three joints: a fist half closed from the
+// little finger, the index pointing, the thumb across.
+constexpr const char* kSkinnedHandPose =
+    "0.2,0.05,0.1,0.2,0.1,0,0.5,0.9,0.6,0.05,0.9,1.3,0.9,0.1,1.2,1.5,1.0,0.5,0.4,0.6";
+// Close on the fingers, a little from the side (yaw, pitch, distance, target).
+constexpr const char* kSkinnedHandCamera = "15deg,12deg,0.32,0,0,0.24";
 
 std::vector<std::string> bundled_files() {
   std::vector<std::string> files;
@@ -43,6 +50,33 @@ std::string golden_path(const std::string& file) {
 
 std::string vec(const Vec3& v) {
   return format_number(v.x) + "," + format_number(v.y) + "," + format_number(v.z);
+}
+
+// Compares the render `out` (made in `dir`, removed when it matches) with the golden image
+// `golden`, or replaces the golden with it when MARIONETTE_UPDATE_GOLDENS=1.
+void expect_matches_golden(const std::string& out, const std::string& golden,
+                           const std::string& dir, const std::string& what) {
+  Result<render::Image> image = render::read_png(out);
+  ASSERT_TRUE(image.ok()) << image.error();
+  const char* update = std::getenv("MARIONETTE_UPDATE_GOLDENS");
+  if (update && std::string(update) == "1") {
+    std::filesystem::copy_file(out, golden, std::filesystem::copy_options::overwrite_existing);
+    std::filesystem::remove_all(dir);
+    GTEST_SKIP() << "wrote " << golden;
+  }
+  if (!std::filesystem::exists(golden)) {
+    std::filesystem::remove_all(dir);
+    GTEST_SKIP() << "no golden image for " << what << " (" << golden
+                 << "); create it with MARIONETTE_UPDATE_GOLDENS=1 ctest -R GoldenRender";
+  }
+  Result<render::Image> expected = render::read_png(golden);
+  ASSERT_TRUE(expected.ok()) << expected.error();
+  const render::ImageDiff d = render::compare_images(*image, *expected, kPixelThreshold);
+  ASSERT_TRUE(d.same_size) << "golden " << expected->width << "x" << expected->height;
+  EXPECT_LE(d.mean_abs, kMaxMeanDifference) << what;
+  EXPECT_LE(d.fraction_over, kMaxDifferingFraction) << what << ": the render is kept in " << dir;
+  if (d.mean_abs <= kMaxMeanDifference && d.fraction_over <= kMaxDifferingFraction)
+    std::filesystem::remove_all(dir);
 }
 
 class GoldenRender : public ::testing::TestWithParam<std::string> {};
@@ -71,29 +105,23 @@ TEST_P(GoldenRender, MatchesTheGoldenImage) {
   const test::CommandResult r = test::run_command(command);
   ASSERT_EQ(r.exit_code, 0) << command << "\n" << r.err;
   EXPECT_EQ(r.err, "") << "GL errors or warnings";
-  Result<render::Image> image = render::read_png(out);
-  ASSERT_TRUE(image.ok()) << image.error();
+  expect_matches_golden(out, golden_path(file), dir, file);
+}
 
-  const std::string golden = golden_path(file);
-  const char* update = std::getenv("MARIONETTE_UPDATE_GOLDENS");
-  if (update && std::string(update) == "1") {
-    std::filesystem::copy_file(out, golden, std::filesystem::copy_options::overwrite_existing);
-    std::filesystem::remove_all(dir);
-    GTEST_SKIP() << "wrote " << golden;
-  }
-  if (!std::filesystem::exists(golden)) {
-    std::filesystem::remove_all(dir);
-    GTEST_SKIP() << "no golden image for " << file << " (" << golden
-                 << "); create it with MARIONETTE_UPDATE_GOLDENS=1 ctest -R GoldenRender";
-  }
-  Result<render::Image> expected = render::read_png(golden);
-  ASSERT_TRUE(expected.ok()) << expected.error();
-  const render::ImageDiff d = render::compare_images(*image, *expected, kPixelThreshold);
-  ASSERT_TRUE(d.same_size) << "golden " << expected->width << "x" << expected->height;
-  EXPECT_LE(d.mean_abs, kMaxMeanDifference) << file;
-  EXPECT_LE(d.fraction_over, kMaxDifferingFraction) << file << ": the render is kept in " << dir;
-  if (d.mean_abs <= kMaxMeanDifference && d.fraction_over <= kMaxDifferingFraction)
-    std::filesystem::remove_all(dir);
+// The skinned hand (`render --skin`, tests/golden/hand_skin.png), seen close: fingers bent at
+// different joints, so the skin's blending at the knuckles and its shading show.
+TEST(GoldenRenderSkin, SkinnedHandAtAPoseMatchesTheGoldenImage) {
+  const std::string model_path = test::models_dir() + "/hand.model";
+  const std::string dir = test::make_temp_dir("golden_skin");
+  const std::string out = dir + "/frame.png";
+  const std::string command = test::marionette_exe() + " render --model " + model_path + " --q " +
+                              kSkinnedHandPose + " --skin --camera " + kSkinnedHandCamera +
+                              " --size " + kGoldenSize + " --out " + out;
+  const test::CommandResult r = test::run_command(command);
+  ASSERT_EQ(r.exit_code, 0) << command << "\n" << r.err;
+  EXPECT_EQ(r.err, "") << "GL errors or warnings";
+  expect_matches_golden(out, std::string(MARIONETTE_GOLDEN_DIR) + "/hand_skin.png", dir,
+                        "the skinned hand");
 }
 
 std::string test_name(const ::testing::TestParamInfo<std::string>& info) {

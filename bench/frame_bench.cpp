@@ -1,0 +1,134 @@
+// marionette_frame_bench: the whole frame of the posing window, headless: the IK steps the window
+// takes for its pins (PosingSession::update) plus the draw at 800x600 (the renderer and the panel,
+// on OSMesa's llvmpipe, as `marionette render --ui` draws it), for every bundled character with
+// 10 pins whose targets are being dragged along small circles.
+//
+// One benchmark per character, wall time per frame (llvmpipe draws on its own threads, so the
+// CPU time of this thread would miss most of the drawing). Counters split the frame: ik_ms (the
+// solver steps) and draw_ms (draw, finish and read back the pixels, which the window does not
+// do: the window's frame is a little cheaper than this).
+#include <benchmark/benchmark.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "marionette/model_file.hpp"
+#include "marionette/model_list.hpp"
+#include "marionette/pose.hpp"
+#include "marionette/posing_session.hpp"
+#include "offscreen.hpp"
+
+namespace marionette {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+constexpr int kPins = 10;
+constexpr double kFrameSeconds = 1.0 / 60.0;
+constexpr double kDragRadiusFraction = 0.05;  // of the character's size
+constexpr double kDragTurnsPerSecond = 0.5;
+
+double ms_since(Clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
+
+// Pins on the links that move, spread over them, at the links' centres of mass; targets start
+// where the points are.
+void add_pins(PosingSession& session) {
+  const Skeleton& s = session.skeleton();
+  std::vector<int> movable;
+  for (int i = 1; i < s.link_count(); ++i) movable.push_back(i);
+  if (movable.empty()) movable.push_back(0);
+  for (int p = 0; p < kPins; ++p) {
+    const int pick =
+        static_cast<int>(movable.size()) - 1 - (p * static_cast<int>(movable.size()) / kPins);
+    Pin pin;
+    pin.link = movable[static_cast<std::size_t>(pick)];
+    // two pins on one link (a short chain) sit at different points
+    pin.p_body = s.link(pin.link).com_body + Vec3(0.0, 0.01 * (p % 3), 0.0);
+    pin.target = session.pose().world_from_body[pin.link].apply(pin.p_body);
+    session.add_pin(pin);
+  }
+}
+
+void frame(benchmark::State& state, const std::filesystem::path& model_path) {
+  Result<Model> model = load_model(model_path);
+  if (!model) {
+    state.SkipWithError(model.error().c_str());
+    return;
+  }
+  const Viewport viewport{800, 600};
+  PosingSession session(std::move(*model), viewport);
+  session.set_mode(PoseMode::kInverse);
+  add_pins(session);
+  std::vector<Vec3> start;
+  for (const Pin& p : session.pins()) start.push_back(p.target);
+  const double radius = kDragRadiusFraction * session.skeleton().characteristic_length();
+
+  Result<std::unique_ptr<headless::OffscreenRenderer>> renderer =
+      headless::OffscreenRenderer::create(viewport);
+  if (!renderer) {
+    state.SkipWithError(renderer.error().c_str());
+    return;
+  }
+  render::PanelStats stats;
+  stats.measured = true;
+  double ik_ms = 0.0, draw_ms = 0.0, t = 0.0;
+  for (auto _ : state) {
+    const Clock::time_point t0 = Clock::now();
+    t += kFrameSeconds;
+    for (int p = 0; p < static_cast<int>(start.size()); ++p) {
+      const double a = 2.0 * M_PI * kDragTurnsPerSecond * t + p;
+      session.set_pin_target(
+          p, start[static_cast<std::size_t>(p)] + radius * Vec3(std::cos(a), 0.0, std::sin(a)));
+    }
+    session.update(kFrameSeconds);
+    const double ik = ms_since(t0);
+    const Clock::time_point t1 = Clock::now();
+    Result<render::Image> image = (*renderer)->render(session, /*ui=*/true, stats);
+    const double draw = ms_since(t1);
+    if (!image) {
+      state.SkipWithError(image.error().c_str());
+      return;
+    }
+    benchmark::DoNotOptimize(image->rgb.data());
+    ik_ms += ik;
+    draw_ms += draw;
+    stats.frame_ms = ik + draw;
+    stats.fps = 1000.0 / stats.frame_ms;
+    state.SetIterationTime((ik + draw) / 1000.0);
+  }
+  const double n = static_cast<double>(state.iterations());
+  state.counters["ik_ms"] = ik_ms / n;
+  state.counters["draw_ms"] = draw_ms / n;
+  state.counters["residual_mm"] = 1000.0 * session.residual();
+}
+
+}  // namespace
+}  // namespace marionette
+
+int main(int argc, char** argv) {
+  using namespace marionette;
+  Result<ModelList> list =
+      load_model_list(std::filesystem::path(MARIONETTE_MODELS_DIR) / "bundled.list");
+  if (!list) {
+    std::fprintf(stderr, "marionette_frame_bench: %s\n", list.error().c_str());
+    return 1;
+  }
+  for (const ModelListEntry& e : list->entries) {
+    const std::string name = "frame/" + e.path.stem().string();
+    benchmark::RegisterBenchmark(name.c_str(), frame, e.path)
+        ->UseManualTime()
+        ->Unit(benchmark::kMillisecond)
+        ->MinTime(1.0);
+  }
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
