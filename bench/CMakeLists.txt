@@ -66,6 +66,8 @@ if(TARGET marionette_headless)
   if(MARIONETTE_TESTS)
     add_test(NAME frame_bench_smoke COMMAND marionette_frame_bench --benchmark_min_time=0
       --benchmark_repetitions=1 --benchmark_filter=frame/arm2)
-    set_tests_properties(frame_bench_smoke PROPERTIES LABELS bench TIMEOUT 300)
+    # Mesa keeps allocations to exit: LeakSanitizer leaves those libraries out (tests/lsan.supp)
+    set_tests_properties(frame_bench_smoke PROPERTIES LABELS bench TIMEOUT 300
+      ENVIRONMENT "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/lsan.supp:print_suppressions=0")
   endif()
 endif()

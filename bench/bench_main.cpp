@@ -321,6 +321,9 @@ int main(int argc, char** argv) {
   if (argc == 2 && std::strcmp(argv[1], "--check") == 0) return 0;
   register_chain_benchmarks();
   register_model_benchmarks();
+#ifdef MARIONETTE_PINOCCHIO_VERSION
+  benchmark::AddCustomContext("pinocchio", MARIONETTE_PINOCCHIO_VERSION);  // RESULTS.md names it
+#endif
   benchmark::Initialize(&argc, argv);
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();

@@ -61,7 +61,7 @@ run_window() {
   local actions=$1
   cat >"$tmp/session.sh" <<EOF
 set -e
-"$exe" window --size 800x600 >"$tmp/window.log" 2>&1 &
+"$exe" window --size 800x600 --state-out "$tmp/state.json" >"$tmp/window.log" 2>&1 &
 pid=\$!
 for i in \$(seq 100); do WID=\$(xdotool search --pid \$pid 2>/dev/null | head -1) && [ -n "\$WID" ] && break; sleep 0.2; done
 [ -n "\$WID" ] || { echo "no window" >&2; kill \$pid; exit 1; }
@@ -76,7 +76,8 @@ xdotool key --window \$WID Escape
 wait \$pid
 EOF
   : >"$tmp/rss.tsv"
-  xvfb-run -a -s "-screen 0 1024x768x24" bash "$tmp/session.sh"
+  xvfb-run -a -s "-screen 0 1024x768x24" bash "$tmp/session.sh" || echo "bench/memory.sh: the window session failed (log: see above)" >&2
+  cat "$tmp/window.log" >&2 || true
   cat "$tmp/hwm"
 }
 
@@ -86,15 +87,18 @@ for k in 1 2 3 4 5 6 7 8 9; do keys+="xdotool key --window \$WID $k; sleep 2; xd
 models_kb=$(run_window "$keys")
 
 echo "marionette: window memory over a ${drag_seconds} s drag session (the chain's tip circling)"
-drag="xdotool key --window \$WID 2; sleep 1; xdotool key --window \$WID space; sleep 0.5
+drag="xdotool key --window \$WID 2; sleep 1; xdotool key --window \$WID space; sleep 0.5; xdotool key --window \$WID r; sleep 0.5
 xdotool mousemove --window \$WID $px $py; sleep 0.5; xdotool mousedown 1
 end=\$((\$(date +%s) + $drag_seconds)); i=0
 while [ \$(date +%s) -lt \$end ]; do
-  read -r x y < <(awk -v i=\$i -v px=$px -v py=$py 'BEGIN { a = i * 0.15; printf \"%d %d\", px + 80 * sin(a), py + 40 + 40 * cos(a) }')
+  read -r x y < <(awk -v i=\$i -v px=$px -v py=$py 'BEGIN { a = i * 0.15; printf \"%d %d\\n\", px + 80 * sin(a), py + 40 + 40 * cos(a) }')
   xdotool mousemove --window \$WID \$x \$y; sleep 0.05; i=\$((i + 1))
 done
 xdotool mouseup 1; sleep 1"
 drag_kb=$(run_window "$drag")
+# what the drag did: the pins at the end and the frames drawn (the press must have hit the chain)
+drag_state=$(python3 -c 'import json, sys; s = json.load(open(sys.argv[1]))
+print("%d pin(s) at the end, %d frames drawn, model %s" % (len(s["pins"]), s["frames"], s["model"]))' "$tmp/state.json")
 first=$(awk '$1 >= 60 && $2 != "" {print $2; exit}' "$tmp/rss.tsv")
 last=$(awk '$2 != "" {v = $2} END {print v}' "$tmp/rss.tsv")
 samples=$(awk '$2 != ""' "$tmp/rss.tsv" | wc -l)
@@ -111,6 +115,6 @@ mb() { awk -v k="$1" 'BEGIN { printf "%.1f", k / 1024 }'; }
   echo "| window, every bundled character loaded in turn (keys 1..9, FK and IK) | $(mb "$models_kb") | 300 |"
   echo "| window, ${drag_seconds} s drag session on the ten-link chain | $(mb "$drag_kb") | 300 |"
   echo
-  echo "Growth over the drag session: resident memory $(mb "${first:-0}") MB after the first minute, $(mb "${last:-0}") MB at the end ($samples samples, every 10 s)."
+  echo "Growth over the drag session: resident memory $(mb "${first:-0}") MB after the first minute, $(mb "${last:-0}") MB at the end ($samples samples, every 10 s); $drag_state."
 } >"$out"
 cat "$out"

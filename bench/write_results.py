@@ -97,6 +97,7 @@ def main():
             lines.append(f"| {op} | {chain} | {fmt_ns(ours)} | {fmt_ns(kdl)} | {fmt_ns(pin_t)} | "
                          f"{fmt_ratio(kdl, ours)} | {fmt_ratio(pin_t, ours)} |")
     lines.append("")
+    timed = {(op, chain) for op in OPS for chain in CHAINS if f"{op}/{chain}/ours" in median}
     if counts:
         lines.append("## Instructions per operation (callgrind)\n")
         lines.append("Instruction counts are repeatable on this noisy machine (valgrind --tool=callgrind, "
@@ -107,8 +108,8 @@ def main():
         for op in OPS:
             for chain in CHAINS:
                 ours = counts.get((op, chain, "ours"))
-                if ours is None:
-                    continue
+                if ours is None or (op, chain) not in timed:
+                    continue  # an operation the timing run does not have for this chain
                 kdl = counts.get((op, chain, "KDL"))
                 pin_c = counts.get((op, chain, "Pinocchio"))
                 lines.append(f"| {op} | {chain} | {fmt_ns(ours)} | {fmt_ns(kdl)} | {fmt_ns(pin_c)} | "
