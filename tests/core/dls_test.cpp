@@ -5,6 +5,7 @@
 #include <cmath>
 #include <random>
 
+#include "marionette/model_file.hpp"
 #include "test_models.hpp"
 
 namespace marionette {
@@ -199,6 +200,38 @@ TEST(Dls, HeavyJointsMoveLess) {
     } else {
       EXPECT_LT(d0, d9);  // 100 times heavier, it moves less than the tip joint
     }
+  }
+}
+
+TEST(Dls, WeightsSplitAMoveInTheInverseRatio) {
+  // two revolute joints on one axis at one centre have equal Jacobian columns j, so a small tip
+  // move asks only for dtheta_1 + dtheta_2 = s; minimising w_1 dtheta_1^2 + w_2 dtheta_2^2 under
+  // it (the assignment's |W dtheta|) gives dtheta_1 / dtheta_2 = w_2 / w_1 exactly
+  constexpr double kRatioTolerance =
+      1e-6;  // relative (rounding: the ratio does not depend on delta)
+  Result<Model> m = parse_model(
+      "marionette-model 1\nname twin\n"
+      "joint base fixed\n  center 0 0 0\n  box center 0 0 0 size 0.1 0.1 0.1\n"
+      "joint a revolute\n  parent base\n  center 0 0 0\n  axis 0 0 1\n"
+      "  sphere center 0 0 0 radius 0.01\n"
+      "joint b revolute\n  parent a\n  center 0 0 0\n  axis 0 0 1\n"
+      "  capsule from 0 0 0 to 1 0 0 radius 0.05\n",
+      "twin.model");
+  ASSERT_TRUE(m.ok()) << m.error();
+  const Skeleton& s = m->skeleton;
+  const int tip = s.find_link("b");
+  for (const auto& [w1, w2] : {std::pair{1.0, 1.0}, {1.0, 4.0}, {10.0, 1.0}, {3.0, 7.0}}) {
+    DlsSolver solver(s);
+    solver.settings().damping = 1e-4;
+    solver.set_weights({w1, w2});
+    Pose pose(s);
+    forward_kinematics(s, pose);
+    const Vec3 target = point_world(pose, tip, {1, 0, 0}) + Vec3(0, 1e-4, 0);
+    solver.constraints().pins.push_back({tip, {1, 0, 0}, target});
+    solver.step(pose);
+    ASSERT_NE(pose.q[1], 0.0);
+    EXPECT_NEAR(pose.q[0] / pose.q[1], w2 / w1, kRatioTolerance * w2 / w1)
+        << "weights " << w1 << ", " << w2;
   }
 }
 
