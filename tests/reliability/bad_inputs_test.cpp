@@ -72,8 +72,25 @@ TEST_P(BadInputs, RefusedWithOneLineNamingFileAndLine) {
 }
 
 TEST_P(BadInputs, ASessionKeepsItsCharacterAfterAFailedLoad) {
-  if (GetParam().is_clip()) GTEST_SKIP() << "the session loads no clips yet";
   PosingSession session(test::load_bundled("arm2.model"), Viewport{800, 600});
+  if (GetParam().is_clip()) {
+    // a bad clip file (Ctrl+O) leaves the session's clip, its file and its pose as they were
+    ASSERT_TRUE(session.set_q({0.4, -0.3}).ok());
+    session.store_key();
+    const std::vector<ClipKey> keys = session.clip().keys;
+    const std::vector<double> q = session.pose().q;
+    session.set_clip_path(path_);
+    const Result<void> loaded = session.load_clip();
+    ASSERT_FALSE(loaded.ok());
+    EXPECT_TRUE(test::matches(GetParam(), path_, loaded.error())) << loaded.error();
+    ASSERT_EQ(session.clip().keys.size(), keys.size());
+    for (std::size_t i = 0; i < keys.size(); ++i) {
+      EXPECT_EQ(session.clip().keys[i].time, keys[i].time);
+      EXPECT_EQ(session.clip().keys[i].q, keys[i].q);
+    }
+    EXPECT_EQ(session.pose().q, q);
+    return;
+  }
   session.set_mode(PoseMode::kInverse);
   ASSERT_TRUE(session.set_q({0.4, -0.3}).ok());
   Pin pin;
