@@ -76,7 +76,7 @@ xdotool key --window \$WID Escape
 wait \$pid
 EOF
   : >"$tmp/rss.tsv"
-  xvfb-run -a -s "-screen 0 1024x768x24" bash "$tmp/session.sh" || echo "bench/memory.sh: the window session failed (log: see above)" >&2
+  xvfb-run -a -s "-screen 0 1024x768x24 -noreset" bash "$tmp/session.sh" || echo "bench/memory.sh: the window session failed (log: see above)" >&2
   cat "$tmp/window.log" >&2 || true
   cat "$tmp/hwm"
 }

@@ -70,14 +70,16 @@ class WindowEndToEnd : public ::testing::Test {
            "  xdotool getdisplaygeometry >/dev/null 2>&1 && break\n"
            "  sleep 0.1\n"
            "done\n"
-        << test::marionette_exe() << " " << args << " >" << dir_ << "/app.out 2>" << dir_
+        << test::marionette_exe() << " window " << args << " >" << dir_ << "/app.out 2>" << dir_
         << "/app.err &\n"
         << "PID=$!\n"
            "WID=''\n"
            "for i in $(seq 1 600); do\n"
            "  WID=$(xdotool search --name '^Marionette' 2>/dev/null | head -n 1)\n"
            "  [ -n \"$WID\" ] && break\n"
-           "  kill -0 $PID 2>/dev/null || { echo 'the window died'; exit 3; }\n"
+           "  kill -0 $PID 2>/dev/null || { echo 'the window died:'; cat "
+        << dir_
+        << "/app.err; exit 3; }\n"
            "  sleep 0.1\n"
            "done\n"
            "[ -n \"$WID\" ] || { kill $PID; echo 'no window'; exit 4; }\n"
@@ -85,10 +87,12 @@ class WindowEndToEnd : public ::testing::Test {
         << actions
         << "wait $PID\n"
            "echo \"exit=$?\"\n";
+    // -noreset: Xvfb would otherwise reset when its last client (the readiness probe above)
+    // leaves, and the window could connect during the reset and find no display
     // a server number of our own (-a moves on from it if taken), away from other users' :99
     const int server = 100 + static_cast<int>(getpid() % 800);
     return test::run_command("xvfb-run -a -n " + std::to_string(server) +
-                             " -s '-screen 0 1024x768x24' sh " + script);
+                             " -s '-screen 0 1024x768x24 -noreset' sh " + script);
   }
 
   std::string dir_;

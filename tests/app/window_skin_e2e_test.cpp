@@ -52,14 +52,16 @@ class SkinWindowEndToEnd : public ::testing::Test {
            "  xdotool getdisplaygeometry >/dev/null 2>&1 && break\n"
            "  sleep 0.1\n"
            "done\n"
-        << test::marionette_exe() << " " << args << " >" << dir_ << "/app.out 2>" << dir_
+        << test::marionette_exe() << " window " << args << " >" << dir_ << "/app.out 2>" << dir_
         << "/app.err &\n"
         << "PID=$!\n"
            "WID=''\n"
            "for i in $(seq 1 600); do\n"
            "  WID=$(xdotool search --name '^Marionette' 2>/dev/null | head -n 1)\n"
            "  [ -n \"$WID\" ] && break\n"
-           "  kill -0 $PID 2>/dev/null || { echo 'the window died'; exit 3; }\n"
+           "  kill -0 $PID 2>/dev/null || { echo 'the window died:'; cat "
+        << dir_
+        << "/app.err; exit 3; }\n"
            "  sleep 0.1\n"
            "done\n"
            "[ -n \"$WID\" ] || { kill $PID; echo 'no window'; exit 4; }\n"
@@ -69,7 +71,7 @@ class SkinWindowEndToEnd : public ::testing::Test {
            "echo \"exit=$?\"\n";
     const int server = 100 + static_cast<int>((getpid() + 400) % 800);
     return test::run_command("xvfb-run -a -n " + std::to_string(server) +
-                             " -s '-screen 0 1024x768x24' sh " + script);
+                             " -s '-screen 0 1024x768x24 -noreset' sh " + script);
   }
 
   std::string dir_;
