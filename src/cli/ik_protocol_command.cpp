@@ -13,6 +13,8 @@
 #include <ostream>
 #include <random>
 
+#include <unistd.h>
+
 #include "cli_values.hpp"
 #include "command.hpp"
 #include "marionette/dls.hpp"
@@ -97,6 +99,7 @@ int run(const ParsedArgs& args, std::ostream& out, std::ostream& err) {
   times_us.reserve(static_cast<std::size_t>(samples));
   int solved = 0;
   const bool progress = !args.has("json");
+  const bool terminal = isatty(STDERR_FILENO) != 0;
   for (int i = 0; i < samples; ++i) {
     // a random configuration within the limits (continuous joints in [-pi, pi]); its pose is the
     // target
@@ -118,13 +121,15 @@ int run(const ParsedArgs& args, std::ostream& out, std::ostream& err) {
     attempts.push_back(r.attempts);
     solved += r.converged ? 1 : 0;
     if (progress && ((i + 1) % 1000 == 0 || i + 1 == samples)) {
+      // redrawn in place on a terminal, a line each otherwise (a log, a pipe)
       char line[128];
-      std::snprintf(line, sizeof line, "\r%s: %d/%d samples, %.2f%% solved", s.name().c_str(),
-                    i + 1, samples, 100.0 * solved / (i + 1));
+      std::snprintf(line, sizeof line, "%s%s: %d/%d samples, %.2f%% solved%s", terminal ? "\r" : "",
+                    s.name().c_str(), i + 1, samples, 100.0 * solved / (i + 1),
+                    terminal ? "" : "\n");
       err << line << std::flush;
     }
   }
-  if (progress) err << '\n';
+  if (progress && terminal) err << '\n';
 
   double mean_us = 0.0, mean_attempts = 0.0;
   for (std::size_t i = 0; i < times_us.size(); ++i)

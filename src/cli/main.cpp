@@ -85,6 +85,18 @@ int run_default(const std::vector<std::string>& args) {
 #ifdef MARIONETTE_HAVE_WINDOW
   std::string why;
   if (window_available(why)) return run_command(window_command(), args);
+  // no display: the window's options are still checked (a typo is bad input either way), then
+  // the demo runs without them
+  for (const std::string& a : args)
+    if (a == "--help" || a == "-h") return run_command(window_command(), args);
+  if (!args.empty()) {
+    Result<ParsedArgs> parsed = parse_args(args, window_command().options, "window");
+    if (!parsed) {
+      std::cerr << parsed.error() << '\n';
+      return kExitBadInput;
+    }
+    why += "; the window's options are ignored";
+  }
 #else
   const std::string why = "built without the posing window (GLFW was not found)";
   (void)args;

@@ -108,6 +108,15 @@ TEST_F(RenderCommand, WithoutADisplayTheDefaultSaysSoAndRecordsTheDemo) {
   EXPECT_GT(std::filesystem::file_size(dir_ + "/marionette-demo.mp4"), 1000u);
 }
 
+TEST_F(RenderCommand, WithoutADisplayABadWindowOptionIsStillBadInput) {
+  // the demo does not run: a typo gets its one line and exit 2, as with a display
+  const auto r = run_command("env -u DISPLAY TMPDIR=" + dir_ + " " + marionette_exe() + " --bogus");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err,
+            "marionette window: unknown option '--bogus' (see 'marionette window --help')\n");
+  EXPECT_FALSE(std::filesystem::exists(dir_ + "/marionette-demo.mp4"));
+}
+
 TEST_F(RenderCommand, HelpListsTheOptions) {
   const auto r = run_command(marionette_exe() + " render --help");
   ASSERT_EQ(r.exit_code, 0);
