@@ -23,6 +23,18 @@
 namespace marionette {
 namespace {
 
+// Why a URDF name cannot become a name in a .model file, or "" if it can: joint and link names
+// are single words there (`one_word`), and no name may hold a '#' (a comment) or a control
+// character (a line break would end the line).
+std::string name_problem(const std::string& name, bool one_word) {
+  for (unsigned char c : name) {
+    if (c < 0x20 || c == 0x7f) return "has a control character (a line break, a tab, ...)";
+    if (c == '#') return "has a '#'";
+    if (one_word && c == ' ') return "has a space (names are single words)";
+  }
+  return "";
+}
+
 using tinyxml2::XMLDocument;
 using tinyxml2::XMLElement;
 
@@ -247,6 +259,8 @@ class UrdfParser {
                                            std::string(extra->Name()) + ">");
     if (const char* name = robot->Attribute("name")) name_ = name;
     if (!is_valid_utf8(name_)) return fail(robot->GetLineNum(), "robot name is not valid UTF-8");
+    if (const std::string why = name_problem(name_, false); !why.empty())
+      return fail(robot->GetLineNum(), "robot name " + why);
 
     // named materials: top-level ones first, then those defined inside visuals (usable anywhere)
     for (const XMLElement* m = robot->FirstChildElement("material"); m;
@@ -289,6 +303,8 @@ class UrdfParser {
     link.line = e->GetLineNum();
     if (!required_attribute(e, "name", link.name)) return false;
     if (!is_valid_utf8(link.name)) return fail(link.line, "link name is not valid UTF-8");
+    if (const std::string why = name_problem(link.name, true); !why.empty())
+      return fail(link.line, "link name " + in_quotes(link.name) + " " + why);
     if (link_index_.count(link.name))
       return fail(link.line, "duplicate link name " + in_quotes(link.name));
     for (const XMLElement* v = e->FirstChildElement("visual"); v;
@@ -388,6 +404,8 @@ class UrdfParser {
     j.line = e->GetLineNum();
     if (!required_attribute(e, "name", j.name)) return false;
     if (!is_valid_utf8(j.name)) return fail(j.line, "joint name is not valid UTF-8");
+    if (const std::string why = name_problem(j.name, true); !why.empty())
+      return fail(j.line, "joint name " + in_quotes(j.name) + " " + why);
     if (joint_index_.count(j.name))
       return fail(j.line, "duplicate joint name " + in_quotes(j.name));
     std::string type;
