@@ -3,6 +3,7 @@
 
 #include "command.hpp"
 #include "gl.hpp"
+#include "marionette/skin.hpp"
 #include "offscreen.hpp"
 #include "session_args.hpp"
 
@@ -39,7 +40,11 @@ int run(const ParsedArgs& args, std::ostream& out, std::ostream& err) {
     return kExitFailure;
   }
   out << "wrote " << path << " (" << image->width << "x" << image->height << ", "
-      << (*renderer)->samples() << "x MSAA, " << (*renderer)->renderer_name() << ")\n";
+      << (*renderer)->samples() << "x MSAA, " << (*renderer)->renderer_name();
+  if (const SkinMesh* skin = session->skin_visible() ? session->skin() : nullptr)
+    out << "; skin of " << skin->positions.size() << " vertices, " << skin->indices.size() / 3
+        << " triangles";
+  out << ")\n";
   return kExitOk;
 }
 
