@@ -258,6 +258,9 @@ class UrdfParser {
       return fail(extra->GetLineNum(), "expected one <robot> element, got a second top-level <" +
                                            std::string(extra->Name()) + ">");
     if (const char* name = robot->Attribute("name")) name_ = name;
+    // as a .model's `name` line reads it: without the spaces around it
+    name_.erase(0, name_.find_first_not_of(' '));
+    name_.erase(name_.find_last_not_of(' ') + 1);
     if (!is_valid_utf8(name_)) return fail(robot->GetLineNum(), "robot name is not valid UTF-8");
     if (const std::string why = name_problem(name_, false); !why.empty())
       return fail(robot->GetLineNum(), "robot name " + why);
