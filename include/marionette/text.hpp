@@ -52,6 +52,25 @@ inline constexpr std::size_t kMaxQuotedBytes = 80;
 // `text` without a leading UTF-8 byte order mark (some editors write one).
 std::string_view skip_byte_order_mark(std::string_view text);
 
+// The line loop of the line-based loaders (.model, .clip, .demo): calls `parse_line(line)` for
+// each '\n'-separated line of `text`, counting them in `line_number` (1-based, so a loader's
+// errors can name it), and stops with false at the first line it refuses. After the whole text,
+// `line_number` is the last line that holds anything (not the empty rest after a final newline),
+// so errors found at the end name the file's last line.
+template <typename ParseLine>
+bool for_each_line(std::string_view text, int& line_number, ParseLine&& parse_line) {
+  for (std::size_t pos = 0; pos <= text.size();) {
+    const std::size_t end = text.find('\n', pos);
+    ++line_number;
+    if (!parse_line(text.substr(pos, end == std::string_view::npos ? text.npos : end - pos)))
+      return false;
+    if (end == std::string_view::npos) break;
+    pos = end + 1;
+  }
+  if (!text.empty() && text.back() == '\n' && line_number > 1) --line_number;
+  return true;
+}
+
 // The text of `value` with enough digits to read back exactly (%.17g, shortest form kept).
 std::string format_number(double value);
 

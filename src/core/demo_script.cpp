@@ -32,17 +32,8 @@ class Parser {
   }
 
   Result<DemoScript> run() {
-    std::size_t pos = 0;
-    while (pos <= text_.size()) {
-      const std::size_t end = text_.find('\n', pos);
-      const std::string_view line =
-          text_.substr(pos, end == std::string_view::npos ? std::string_view::npos : end - pos);
-      ++line_;
-      if (!parse_line(line)) return make_error(error_);
-      if (end == std::string_view::npos) break;
-      pos = end + 1;
-    }
-    if (!text_.empty() && text_.back() == '\n' && line_ > 1) --line_;
+    if (!for_each_line(text_, line_, [this](std::string_view line) { return parse_line(line); }))
+      return make_error(error_);
     if (!magic_seen_) {
       line_ = 1;
       fail("expected 'marionette-demo 1' as the first line, got an empty file");

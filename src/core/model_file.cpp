@@ -65,18 +65,8 @@ class Parser {
       : text_(skip_byte_order_mark(text)), file_(file) {}
 
   Result<Model> run() {
-    std::size_t pos = 0;
-    while (pos <= text_.size()) {
-      const std::size_t end = text_.find('\n', pos);
-      const std::string_view line =
-          text_.substr(pos, end == std::string_view::npos ? std::string_view::npos : end - pos);
-      ++line_;
-      if (!parse_line(line)) return make_error(error_);
-      if (end == std::string_view::npos) break;
-      pos = end + 1;
-    }
-    // errors at the end name the file's last line (not the empty rest after a final newline)
-    if (!text_.empty() && text_.back() == '\n' && line_ > 1) --line_;
+    if (!for_each_line(text_, line_, [this](std::string_view line) { return parse_line(line); }))
+      return make_error(error_);
     return finish();
   }
 
