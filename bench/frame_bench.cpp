@@ -31,6 +31,7 @@ constexpr int kPins = 10;
 constexpr double kFrameSeconds = 1.0 / 60.0;
 constexpr double kDragRadiusFraction = 0.05;  // of the character's size
 constexpr double kDragTurnsPerSecond = 0.5;
+const long kRefreshFrames = std::lround(render::PanelStats::kRefreshSeconds / kFrameSeconds);
 
 double ms_since(Clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
@@ -76,8 +77,8 @@ void frame(benchmark::State& state, const std::filesystem::path& model_path) {
     return;
   }
   render::PanelStats stats;
-  stats.measured = true;
   double ik_ms = 0.0, draw_ms = 0.0, t = 0.0;
+  long frames = 0;
   for (auto _ : state) {
     const Clock::time_point t0 = Clock::now();
     t += kFrameSeconds;
@@ -98,8 +99,11 @@ void frame(benchmark::State& state, const std::filesystem::path& model_path) {
     benchmark::DoNotOptimize(image->rgb.data());
     ik_ms += ik;
     draw_ms += draw;
-    stats.frame_ms = ik + draw;
-    stats.fps = 1000.0 / stats.frame_ms;
+    // the panel's figures, refreshed as the window refreshes them (the panel is redrawn then)
+    if (++frames % kRefreshFrames == 0) {
+      const double n = static_cast<double>(frames);
+      stats = {true, (ik_ms + draw_ms) / n, ik_ms / n, draw_ms / n, 1000.0 * n / (ik_ms + draw_ms)};
+    }
     state.SetIterationTime((ik + draw) / 1000.0);
   }
   const double n = static_cast<double>(state.iterations());

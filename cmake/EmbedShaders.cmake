@@ -1,7 +1,7 @@
 # Embeds every shader of a directory into one C++ source, so the executable carries the shaders it
 # was built with (the window and the headless renderer are then sure to use the same ones).
 # Usage: cmake -DSHADER_DIR=<dir> -DOUT=<file.cpp> -P EmbedShaders.cmake
-file(GLOB files ${SHADER_DIR}/*.vert ${SHADER_DIR}/*.frag)
+file(GLOB files ${SHADER_DIR}/*.vert ${SHADER_DIR}/*.frag ${SHADER_DIR}/*.glsl)
 list(SORT files)
 set(table "")
 set(arrays "")

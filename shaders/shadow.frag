@@ -1,7 +1,10 @@
 #version 330 core
-// Coverage: the pass's colour mask picks the channel (one light direction per channel).
+// Coverage, in the channel of the pass's light direction (the map is blended with GL_MAX, so
+// the four directions build up in one draw).
+flat in vec4 v_channel;
+
 out vec4 frag_color;
 
 void main() {
-  frag_color = vec4(1.0);
+  frag_color = v_channel;
 }

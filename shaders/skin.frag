@@ -1,42 +1,15 @@
 #version 330 core
-// The skin's lighting: mesh.frag's (keep the two in step), with the colour and the highlight per
-// vertex from skin.vert.
-// Blinn-Phong with soft touches, in linear light (colours arrive as sRGB):
-//   hemisphere ambient (sky above, ground bounce below), a wrapped-diffuse key light with a broad
-//   specular, a cool fill light, a faint rim; then back to sRGB.
+// The skin's lighting: lighting.glsl's, with the colour and the highlight per vertex from
+// skin.vert.
 in vec3 v_world;
 in vec3 v_normal;
-in vec3 v_color;      // sRGB, 0..1
+in vec3 v_color;       // sRGB, 0..1
 in float v_highlight;  // 0..1
-
-uniform vec3 u_eye;          // world
-uniform vec3 u_key_dir;      // unit, world, toward the key light
-uniform vec3 u_fill_dir;     // unit, world, toward the fill light
 
 out vec4 frag_color;
 
-const vec3 kSky = vec3(0.34, 0.37, 0.42);
-const vec3 kGround = vec3(0.09, 0.08, 0.075);
-const vec3 kKey = vec3(1.0, 0.96, 0.90);
-const vec3 kFill = vec3(0.35, 0.42, 0.55);
-const float kWrap = 0.3;        // diffuse wrap: softens the terminator
-const float kShininess = 40.0;  // Blinn-Phong exponent
-const float kSpecular = 0.22;
-const float kRim = 0.12;
+#include "lighting.glsl"
 
 void main() {
-  vec3 n = normalize(v_normal);
-  vec3 v = normalize(u_eye - v_world);
-  vec3 albedo = pow(v_color, vec3(2.2));
-
-  vec3 ambient = mix(kGround, kSky, 0.5 + 0.5 * n.z);
-  float key = max((dot(n, u_key_dir) + kWrap) / (1.0 + kWrap), 0.0);
-  float fill = max(dot(n, u_fill_dir), 0.0);
-  vec3 h = normalize(u_key_dir + v);
-  float spec = kSpecular * pow(max(dot(n, h), 0.0), kShininess) * step(0.0, dot(n, u_key_dir));
-  float rim = kRim * pow(1.0 - max(dot(n, v), 0.0), 3.0);
-
-  vec3 c = albedo * (ambient + kKey * key + kFill * fill) + vec3(spec) + rim * kSky;
-  c = mix(c, vec3(1.0), 0.22 * v_highlight);
-  frag_color = vec4(pow(clamp(c, 0.0, 1.0), vec3(1.0 / 2.2)), 1.0);
+  frag_color = vec4(shade(v_world, normalize(v_normal), pow(v_color, vec3(2.2)), v_highlight), 1.0);
 }

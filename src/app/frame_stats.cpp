@@ -10,16 +10,31 @@ constexpr double kMilliseconds = 1000.0;  // per second
 
 }  // namespace
 
-void FrameStats::add(double work_seconds, double start_seconds) {
+void FrameStats::add(double work_seconds, double start_seconds, double update_seconds,
+                     double draw_seconds) {
   if (work_.size() >= kMaxFrames) return;
   work_.push_back(work_seconds);
   start_.push_back(start_seconds);
+  update_.push_back(update_seconds);
+  draw_.push_back(draw_seconds);
+}
+
+double FrameStats::recent_mean_ms(const std::vector<double>& seconds) {
+  if (seconds.empty()) return 0.0;
+  const std::size_t n = std::min<std::size_t>(seconds.size(), kRecentFrames);
+  return kMilliseconds * std::accumulate(seconds.end() - n, seconds.end(), 0.0) / n;
+}
+
+double FrameStats::recent_update_ms() const {
+  return recent_mean_ms(update_);
+}
+
+double FrameStats::recent_draw_ms() const {
+  return recent_mean_ms(draw_);
 }
 
 double FrameStats::recent_work_ms() const {
-  if (work_.empty()) return 0.0;
-  const std::size_t n = std::min<std::size_t>(work_.size(), kRecentFrames);
-  return kMilliseconds * std::accumulate(work_.end() - n, work_.end(), 0.0) / n;
+  return recent_mean_ms(work_);
 }
 
 double FrameStats::recent_fps() const {
@@ -35,6 +50,11 @@ FrameStats::Summary FrameStats::summary() const {
   std::vector<double> w(work_.begin() + kWarmupFrames, work_.end());
   s.frames = static_cast<int>(w.size());
   s.mean_ms = kMilliseconds * std::accumulate(w.begin(), w.end(), 0.0) / w.size();
+  s.mean_update_ms = kMilliseconds *
+                     std::accumulate(update_.begin() + kWarmupFrames, update_.end(), 0.0) /
+                     w.size();
+  s.mean_draw_ms =
+      kMilliseconds * std::accumulate(draw_.begin() + kWarmupFrames, draw_.end(), 0.0) / w.size();
   std::sort(w.begin(), w.end());
   s.median_ms = kMilliseconds * w[w.size() / 2];
   s.p95_ms = kMilliseconds * w[std::min(w.size() - 1, w.size() * 95 / 100)];

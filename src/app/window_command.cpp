@@ -36,8 +36,9 @@ namespace {
 
 const Viewport kDefaultSize{800, 600};
 // The loop sleeps so as not to draw more often than this when swapping does not wait for the
-// display (as under Xvfb), frames per second.
+// display (as under Xvfb), frames per second (--max-fps changes it; 0 draws as fast as it can).
 constexpr double kMaxFramesPerSecond = 60.0;
+constexpr double kMaxFpsLimit = 1000.0;
 // While recording (V) every frame advances the session by this much, so the frames make a video
 // of this rate however long each takes to draw and write, frames per second.
 constexpr int kRecordingFps = 30;
@@ -291,7 +292,8 @@ void write_state(const std::string& path, const PosingSession& session,
   j.key("frames").value(stats.frames());
   j.key("frame_ms").begin_object();
   j.key("frames").value(f.frames).key("mean").value(f.mean_ms).key("median").value(f.median_ms);
-  j.key("p95").value(f.p95_ms).key("max").value(f.max_ms).key("fps").value(f.fps).end_object();
+  j.key("p95").value(f.p95_ms).key("max").value(f.max_ms).key("fps").value(f.fps);
+  j.key("mean_update").value(f.mean_update_ms).key("mean_draw").value(f.mean_draw_ms).end_object();
   j.key("renderer").value(renderer).key("samples").value(samples);
   j.key("gl_errors").value(render::gl_error_count());
   j.end_object();
@@ -354,6 +356,16 @@ int run(const ParsedArgs& args, std::ostream&, std::ostream& err) {
     }
     frame_limit = *v;
   }
+  double max_fps = kMaxFramesPerSecond;
+  if (const auto fps = args.get("max-fps")) {
+    const auto v = parse_number(*fps);
+    if (!v || !(*v >= 0.0 && *v <= kMaxFpsLimit)) {
+      err << "marionette: --max-fps: expected frames per second in [0, " << kMaxFpsLimit
+          << "] (0: no limit), got " << quoted(*fps) << '\n';
+      return kExitBadInput;
+    }
+    max_fps = *v;
+  }
 
   Result<std::unique_ptr<app::GlfwWindow>> opened =
       app::GlfwWindow::open(session.viewport(), window_title(session));
@@ -393,6 +405,9 @@ int run(const ParsedArgs& args, std::ostream&, std::ostream& err) {
   std::optional<render::Image> last_frame;
   const std::optional<std::string> screenshot = args.get("screenshot-out");
   double last = glfwGetTime();
+  double next_frame = last;  // when the next frame is due (frames keep to a schedule)
+  render::PanelStats shown;  // the figures in the panel, refreshed every kRefreshSeconds
+  double shown_at = -1.0;
   for (int frame = 0; !glfwWindowShouldClose(w); ++frame) {
     const double start = glfwGetTime();
 
@@ -412,6 +427,7 @@ int run(const ParsedArgs& args, std::ostream&, std::ostream& err) {
     const double now = glfwGetTime();
     session.update(session.recording() ? 1.0 / kRecordingFps : now - last);
     last = now;
+    const double drawing = glfwGetTime();
 
     // draw: the scene (recorded while V is on), then the panel over it
     renderer->draw(render::scene_of(session), 0);
@@ -419,16 +435,28 @@ int run(const ParsedArgs& args, std::ostream&, std::ostream& err) {
     render::new_imgui_gl_frame();
     ImGui_ImplGlfw_NewFrame();
     ImGui::NewFrame();
-    render::build_panel(session, {stats.frames() > 0, stats.recent_work_ms(), stats.recent_fps()});
+    if (stats.frames() > 0 && now - shown_at >= render::PanelStats::kRefreshSeconds) {
+      shown = {true, stats.recent_work_ms(), stats.recent_update_ms(), stats.recent_draw_ms(),
+               stats.recent_fps()};
+      shown_at = now;
+    }
+    render::build_panel(session, shown);
     ImGui::Render();
     render::draw_imgui_gl();
     if (screenshot && glfwWindowShouldClose(w)) last_frame = render::read_framebuffer(fw, fh);
     glfwSwapBuffers(w);
 
     const double end = glfwGetTime();
-    stats.add(end - start, start);
-    const double wait = 1.0 / kMaxFramesPerSecond - (end - start);
-    if (wait > 0.0) std::this_thread::sleep_for(std::chrono::duration<double>(wait));
+
+    stats.add(end - start, start, drawing - now, end - drawing);
+
+    // the next frame is due a frame interval after this one was (not after this one ended, which
+    // would lose the sleep's overshoot every frame); a late frame starts the schedule anew
+    if (max_fps > 0.0) {
+      next_frame += 1.0 / max_fps;
+      if (next_frame < end) next_frame = end;
+      std::this_thread::sleep_for(std::chrono::duration<double>(next_frame - end));
+    }
   }
 
   // nothing is lost on the way out: the recording is finished, the clip autosaved if unsaved
@@ -461,6 +489,9 @@ Command window_command() {
        "on exit, write the state as JSON (mode, model, q, pins, camera, frame times)"});
   options.push_back({"screenshot-out", "FILE", "on exit, write the last frame shown as PNG"});
   options.push_back({"frames", "N", "quit by itself after N frames (for tests and timing)"});
+  options.push_back({"max-fps", "N",
+                     "draw at most N frames per second (default 60; 0: as fast as it can, to "
+                     "see what the machine can do)"});
   options.push_back({"clip", "FILE",
                      "the clip Ctrl+S saves and Ctrl+O loads, loaded at start if it exists "
                      "(default: MODEL.clip in the working directory)"});

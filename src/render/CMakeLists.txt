@@ -3,7 +3,8 @@
 
 # the shaders, embedded at build time (see shader_sources.hpp for why)
 file(GLOB marionette_shader_files CONFIGURE_DEPENDS
-  ${PROJECT_SOURCE_DIR}/shaders/*.vert ${PROJECT_SOURCE_DIR}/shaders/*.frag)
+  ${PROJECT_SOURCE_DIR}/shaders/*.vert ${PROJECT_SOURCE_DIR}/shaders/*.frag
+  ${PROJECT_SOURCE_DIR}/shaders/*.glsl)
 add_custom_command(
   OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/shader_sources.cpp
   COMMAND ${CMAKE_COMMAND} -DSHADER_DIR=${PROJECT_SOURCE_DIR}/shaders
@@ -27,6 +28,7 @@ add_library(marionette_render STATIC
   mesh.cpp
   panel.cpp
   renderer.cpp
+  shape_batch.cpp
   shader.cpp
   skin_gpu.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/shader_sources.cpp

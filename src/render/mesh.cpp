@@ -37,9 +37,18 @@ MeshData make_cube() {
 }
 
 MeshData make_sphere(int slices, int stacks) {
+  return make_sphere_zone(slices, stacks, -0.5f * kPiF);
+}
+
+MeshData make_hemisphere(int slices, int stacks) {
+  return make_sphere_zone(slices, stacks, 0.0f);
+}
+
+MeshData make_sphere_zone(int slices, int stacks, float from_latitude) {
   MeshData m;
+  const float span = 0.5f * kPiF - from_latitude;
   for (int i = 0; i <= stacks; ++i) {
-    const float phi = -0.5f * kPiF + kPiF * static_cast<float>(i) / static_cast<float>(stacks);
+    const float phi = from_latitude + span * static_cast<float>(i) / static_cast<float>(stacks);
     for (int j = 0; j <= slices; ++j) {
       const float theta = kTwoPi * static_cast<float>(j) / static_cast<float>(slices);
       const float x = std::cos(phi) * std::cos(theta), y = std::cos(phi) * std::sin(theta);
@@ -133,6 +142,16 @@ void Mesh::release() {
 void Mesh::draw() const {
   GL_CHECK(glBindVertexArray(vao_));
   GL_CHECK(glDrawElements(GL_TRIANGLES, index_count_, GL_UNSIGNED_INT, nullptr));
+}
+
+void Mesh::bind() const {
+  GL_CHECK(glBindVertexArray(vao_));
+}
+
+void Mesh::draw_instanced(GLsizei instances) const {
+  GL_CHECK(glBindVertexArray(vao_));
+  GL_CHECK(
+      glDrawElementsInstanced(GL_TRIANGLES, index_count_, GL_UNSIGNED_INT, nullptr, instances));
 }
 
 }  // namespace marionette::render

@@ -19,6 +19,11 @@ struct MeshData {
 
 MeshData make_cube();
 MeshData make_sphere(int slices, int stacks);
+// The half of the unit sphere where z >= 0 (a capsule's end), `stacks` rows from equator to pole.
+MeshData make_hemisphere(int slices, int stacks);
+// The part of the unit sphere from latitude `from_latitude` (radians, -pi/2 the south pole) to the
+// north pole.
+MeshData make_sphere_zone(int slices, int stacks, float from_latitude);
 // With caps (a solid cylinder) or without (the body of a capsule, whose ends are spheres).
 MeshData make_cylinder(int slices, bool caps);
 
@@ -34,6 +39,10 @@ class Mesh {
   ~Mesh();
 
   void draw() const;
+  // Binds the vertex array (to point instance attributes into it), then draws it `instances`
+  // times.
+  void bind() const;
+  void draw_instanced(GLsizei instances) const;
 
  private:
   void release();

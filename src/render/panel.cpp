@@ -305,7 +305,8 @@ void build_panel(PosingSession& session, const PanelStats& stats) {
   }
 
   if (stats.measured)
-    ImGui::Text("frame %.2f ms, %.0f fps", stats.frame_ms, stats.fps);
+    ImGui::Text("frame %.1f ms (IK %.2f, draw %.1f), %.0f fps", stats.frame_ms, stats.ik_ms,
+                stats.draw_ms, stats.fps);
   else
     ImGui::TextDisabled("frame time: not measured");
 

@@ -10,7 +10,12 @@ namespace marionette::render {
 struct PanelStats {
   bool measured = false;  // false: no frame time to show (a single headless frame)
   double frame_ms = 0.0;  // mean work time per frame (input, update, draw), milliseconds
+  double ik_ms = 0.0;     // of which the update: IK steps or the animation
+  double draw_ms = 0.0;   // and the drawing (scene and panel)
   double fps = 0.0;       // frames shown per second
+
+  // How often the shown figures are refreshed: often enough to follow, seldom enough to read.
+  static constexpr double kRefreshSeconds = 0.25;
 };
 
 // The one-line key reference shown at the bottom of the panel.

@@ -10,6 +10,7 @@
 #include "gl.hpp"
 #include "mesh.hpp"
 #include "shader.hpp"
+#include "shape_batch.hpp"
 #include "skin_gpu.hpp"
 
 namespace marionette::render {
@@ -25,7 +26,7 @@ const glm::vec3 kGridColor(0.60, 0.63, 0.68);
 // the floor samples (bilinear) and averages: a soft penumbra that widens away from contact, at a
 // fill cost of a few thousand texels instead of the screen.
 constexpr int kShadowMapSize = 256;  // texels per side
-constexpr int kShadowPasses = 4;     // one per RGBA channel
+constexpr int kShadowPasses = 4;     // one per RGBA channel; kPasses in shaders/shadow.vert
 constexpr double kShadowSpread = 0.10;
 constexpr float kShadowOpacity = 0.34f;
 constexpr float kBlobStrength = 0.35f;  // darkening of the soft contact shadow at its centre
@@ -33,12 +34,6 @@ constexpr float kBlobStrength = 0.35f;  // darkening of the soft contact shadow 
 constexpr double kFloorHalfSize = 3.0;
 // the skin reaches a little beyond the link shapes (fillets at the joints), characteristic lengths
 constexpr double kSkinBoundsMargin = 0.03;
-
-// --- tessellation of the unit primitives: llvmpipe's cost is mostly triangles, so shapes that
-// look small get a coarse mesh, and shadows (flattened and blurred) always do ---
-constexpr int kFineSlices = 36;
-constexpr int kCoarseSlices = 12;
-constexpr double kFineAbovePixels = 22.0;  // projected radius from which a shape gets fine meshes
 
 // --- markers, pixels ---
 constexpr float kJointRadius = 3.5f;
@@ -118,25 +113,22 @@ double decade_below(double x) {
 }  // namespace
 
 struct Renderer::Impl {
-  Program mesh, background, floor, floor_shadow, shadow, overlay, composite;
+  Program mesh, capsule, ellipsoid, background, floor, floor_shadow, shadow, shadow_splat, overlay,
+      composite;
   Program skin, skin_shadow;
-  std::unique_ptr<SkinGpu> skin_gpu;  // the last skin drawn, uploaded
-  std::vector<Rigid> bones;           // its bone transforms, per frame
-  // a primitive's meshes at both levels of detail
-  struct Level {
-    Mesh sphere, cylinder, tube;
-  };
-  Level fine, coarse;
-  Mesh cube, floor_quad;
+  std::unique_ptr<SkinGpu> skin_gpu;   // the last skin drawn, uploaded
+  std::vector<Rigid> bones;            // its bone transforms, per frame
+  std::unique_ptr<ShapeBatch> shapes;  // the link shapes, instanced
+  Mesh floor_quad;
   GLuint empty_vao = 0, overlay_vao = 0, overlay_vbo = 0;
   // offscreen targets, viewport sized: the environment (background and floor, single-sampled,
-  // kept while the camera stays), the character (multisampled colour and depth), and the
-  // character resolved to one sample (a texture, composited over the environment)
+  // kept while the camera stays) and the character (multisampled colour and depth); both are
+  // textures the composite pass reads
   GLuint env_fbo = 0, env_color = 0;
   GLuint scene_fbo = 0, scene_color = 0, scene_depth = 0;
-  GLuint resolve_fbo = 0, resolve_texture = 0;
   GLuint shadow_fbo = 0, shadow_map = 0;
-  int width = 0, height = 0;
+  int width = 0, height = 0;              // the viewport's (the environment's size)
+  int scene_width = 0, scene_height = 0;  // the character's targets' (at least its rectangle)
   int max_samples = 0;
   int samples = 0;
   std::vector<OverlayVertex> tested, on_top;  // overlay vertices, rebuilt per frame
@@ -153,6 +145,7 @@ struct Renderer::Impl {
 
   ~Impl() {
     skin_gpu.reset();
+    shapes.reset();
     release_targets();
     if (empty_vao) glDeleteVertexArrays(1, &empty_vao);
     if (overlay_vao) glDeleteVertexArrays(1, &overlay_vao);
@@ -162,134 +155,91 @@ struct Renderer::Impl {
   }
 
   void release_targets() {
-    const GLuint fbos[3] = {env_fbo, scene_fbo, resolve_fbo};
-    for (GLuint f : fbos)
-      if (f) glDeleteFramebuffers(1, &f);
-    const GLuint rbs[3] = {env_color, scene_color, scene_depth};
-    for (GLuint rb : rbs)
-      if (rb) glDeleteRenderbuffers(1, &rb);
-    if (resolve_texture) glDeleteTextures(1, &resolve_texture);
-    env_fbo = scene_fbo = resolve_fbo = env_color = scene_color = scene_depth = 0;
-    resolve_texture = 0;
+    release_scene_targets();
+    if (env_fbo) glDeleteFramebuffers(1, &env_fbo);
+    if (env_color) glDeleteTextures(1, &env_color);
+    env_fbo = env_color = 0;
     width = height = 0;
     env_valid = false;
   }
 
-  static GLuint color_renderbuffer(int samples, GLenum format, int w, int h) {
-    GLuint rb = 0;
-    GL_CHECK(glGenRenderbuffers(1, &rb));
-    GL_CHECK(glBindRenderbuffer(GL_RENDERBUFFER, rb));
-    GL_CHECK(glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, format, w, h));
-    return rb;
+  void release_scene_targets() {
+    if (scene_fbo) glDeleteFramebuffers(1, &scene_fbo);
+    if (scene_color) glDeleteTextures(1, &scene_color);
+    if (scene_depth) glDeleteRenderbuffers(1, &scene_depth);
+    scene_fbo = scene_color = scene_depth = 0;
+    scene_width = scene_height = 0;
   }
 
-  // (Re)creates the offscreen targets for a size; falls back to no MSAA if the multisampled
-  // framebuffer is incomplete. False if even that fails.
-  bool ensure_targets(int w, int h) {
-    if (w == width && h == height && scene_fbo) return true;
-    release_targets();
-    for (int s : {std::min(kWantedSamples, max_samples), 0}) {
-      GL_CHECK(glGenFramebuffers(1, &scene_fbo));
-      GL_CHECK(glBindFramebuffer(GL_FRAMEBUFFER, scene_fbo));
-      scene_color = color_renderbuffer(s, GL_RGBA8, w, h);
-      GL_CHECK(glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER,
-                                         scene_color));
-      scene_depth = color_renderbuffer(s, GL_DEPTH_COMPONENT24, w, h);
-      GL_CHECK(glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER,
-                                         scene_depth));
-      if (glCheckFramebufferStatus(GL_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE) {
-        samples = s;
-        break;
-      }
-      release_targets();
+  // A colour texture of one sample (nearest, for texelFetch) or a multisampled one.
+  static GLuint color_texture(int samples, int w, int h) {
+    GLuint t = 0;
+    GL_CHECK(glGenTextures(1, &t));
+    if (samples > 0) {
+      GL_CHECK(glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, t));
+      GL_CHECK(
+          glTexImage2DMultisample(GL_TEXTURE_2D_MULTISAMPLE, samples, GL_RGBA8, w, h, GL_TRUE));
+      GL_CHECK(glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, 0));
+    } else {
+      GL_CHECK(glBindTexture(GL_TEXTURE_2D, t));
+      GL_CHECK(
+          glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, w, h, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr));
+      GL_CHECK(glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST));
+      GL_CHECK(glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST));
+      GL_CHECK(glBindTexture(GL_TEXTURE_2D, 0));
     }
-    if (!scene_fbo) return false;
+    return t;
+  }
 
+  // (Re)creates the environment's target for a viewport size. False if it cannot be made.
+  bool ensure_targets(int w, int h) {
+    if (w == width && h == height && env_fbo) return true;
+    release_targets();
     GL_CHECK(glGenFramebuffers(1, &env_fbo));
     GL_CHECK(glBindFramebuffer(GL_FRAMEBUFFER, env_fbo));
-    env_color = color_renderbuffer(0, GL_RGBA8, w, h);
-    GL_CHECK(glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER,
-                                       env_color));
-    GL_CHECK(glGenFramebuffers(1, &resolve_fbo));
-    GL_CHECK(glBindFramebuffer(GL_FRAMEBUFFER, resolve_fbo));
-    GL_CHECK(glGenTextures(1, &resolve_texture));
-    GL_CHECK(glBindTexture(GL_TEXTURE_2D, resolve_texture));
-    GL_CHECK(glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, w, h, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr));
-    GL_CHECK(glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST));
-    GL_CHECK(glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST));
-    GL_CHECK(glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D,
-                                    resolve_texture, 0));
-    GL_CHECK(glBindTexture(GL_TEXTURE_2D, 0));
+    env_color = color_texture(0, w, h);
+    GL_CHECK(
+        glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, env_color, 0));
+    if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
+      release_targets();
+      return false;
+    }
     width = w;
     height = h;
     return true;
   }
 
-  // Draws every shape of every link with `program` bound (only the skin's rigid shapes if `skin`);
-  // lit shapes get colour, highlight and a level of detail by their size on screen, shadows the
-  // coarse meshes.
-  void draw_shapes(const Scene& scene, const Program& program, bool lit,
-                   const SkinMesh* skin = nullptr) const {
-    const GLint world_loc = program.uniform("u_world_from_mesh");
-    const GLint normal_loc = lit ? program.uniform("u_normal_matrix") : -1;
-    const GLint color_loc = lit ? program.uniform("u_color") : -1;
-    const GLint highlight_loc = lit ? program.uniform("u_highlight") : -1;
-    const Skeleton& s = *scene.skeleton;
-    auto draw = [&](const Mesh& m, const Mat4& world_from_shape, const Vec3& offset,
-                    const Vec3& scale) {
-      Mat4 world_from_mesh = world_from_shape;
-      world_from_mesh[3] = world_from_shape * glm::dvec4(offset, 1.0);
-      for (int c = 0; c < 3; ++c) world_from_mesh[c] *= scale[c];
-      const glm::mat4 w = to_float(world_from_mesh);
-      GL_CHECK(glUniformMatrix4fv(world_loc, 1, GL_FALSE, glm::value_ptr(w)));
-      if (lit) {
-        // inverse transpose of R S is R S^-1 for a rotation R and a scale S
-        glm::dmat3 n(world_from_shape);
-        for (int c = 0; c < 3; ++c) n[c] /= scale[c];
-        const glm::mat3 nf(n);
-        GL_CHECK(glUniformMatrix3fv(normal_loc, 1, GL_FALSE, glm::value_ptr(nf)));
+  // Makes the character's targets at least w x h (they hold its rectangle, not the viewport:
+  // llvmpipe's multisampled rendering costs by the target's size, not by what is drawn); falls
+  // back to no MSAA if the multisampled framebuffer is incomplete. False if even that fails.
+  bool ensure_scene_targets(int w, int h) {
+    if (scene_fbo && w <= scene_width && h <= scene_height) return true;
+    release_scene_targets();
+    // grown in steps, so a character moving about does not reallocate every frame
+    constexpr int kStep = 64;
+    const int cw = std::min(std::max(w, scene_width) + kStep, width);
+    const int ch = std::min(std::max(h, scene_height) + kStep, height);
+    for (int s : {std::min(kWantedSamples, max_samples), 0}) {
+      GL_CHECK(glGenFramebuffers(1, &scene_fbo));
+      GL_CHECK(glBindFramebuffer(GL_FRAMEBUFFER, scene_fbo));
+      scene_color = color_texture(s, cw, ch);
+      GL_CHECK(glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0,
+                                      s > 0 ? GL_TEXTURE_2D_MULTISAMPLE : GL_TEXTURE_2D,
+                                      scene_color, 0));
+      GL_CHECK(glGenRenderbuffers(1, &scene_depth));
+      GL_CHECK(glBindRenderbuffer(GL_RENDERBUFFER, scene_depth));
+      GL_CHECK(glRenderbufferStorageMultisample(GL_RENDERBUFFER, s, GL_DEPTH_COMPONENT24, cw, ch));
+      GL_CHECK(glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER,
+                                         scene_depth));
+      if (glCheckFramebufferStatus(GL_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE) {
+        samples = s;
+        scene_width = cw;
+        scene_height = ch;
+        return true;
       }
-      m.draw();
-    };
-    for (int i = 0; i < s.link_count(); ++i) {
-      if (lit) GL_CHECK(glUniform1f(highlight_loc, i == scene.highlight_link ? 1.0f : 0.0f));
-      for (int k = 0; k < static_cast<int>(s.link(i).shapes.size()); ++k) {
-        if (skin && !is_rigid_shape(*skin, i, k)) continue;
-        const Shape& shape = s.link(i).shapes[static_cast<std::size_t>(k)];
-        const Rigid placed = scene.pose->world_from_body[i] * shape.body_from_shape;
-        const Mat4 world_from_shape = placed.to_mat4();
-        const Vec3& h = shape.half_size;
-        const Level* level = &coarse;
-        if (lit) {
-          const double depth = dot(placed.translation - scene.camera.eye(), scene.camera.forward());
-          const double radius = std::max({h.x, h.y, shape.type == ShapeType::kCapsule ? 0.0 : h.z});
-          if (depth <= 0.0 ||
-              radius > kFineAbovePixels * world_per_pixel(scene.camera, scene.viewport, depth))
-            level = &fine;
-        }
-        if (lit) {
-          const glm::vec3 c(shape.color);
-          GL_CHECK(glUniform3f(color_loc, c.r, c.g, c.b));
-        }
-        switch (shape.type) {
-          case ShapeType::kBox:
-            draw(cube, world_from_shape, Vec3(0.0), h);
-            break;
-          case ShapeType::kSphere:
-          case ShapeType::kEllipsoid:
-            draw(level->sphere, world_from_shape, Vec3(0.0), h);
-            break;
-          case ShapeType::kCylinder:
-            draw(level->cylinder, world_from_shape, Vec3(0.0), h);
-            break;
-          case ShapeType::kCapsule:
-            if (h.z > 0.0) draw(level->tube, world_from_shape, Vec3(0.0), h);
-            draw(level->sphere, world_from_shape, {0, 0, h.z}, Vec3(h.x));
-            if (h.z > 0.0) draw(level->sphere, world_from_shape, {0, 0, -h.z}, Vec3(h.x));
-            break;
-        }
-      }
+      release_scene_targets();
     }
+    return false;
   }
 
   // Builds the marker quads: joints, pins, centre of mass.
@@ -381,32 +331,28 @@ Result<std::unique_ptr<Renderer>> Renderer::create() {
   auto impl = std::make_unique<Impl>();
   struct Build {
     Program* program;
-    const char* name;
+    const char* vertex;
+    const char* fragment;
   };
-  for (const Build& b : {Build{&impl->mesh, "mesh"}, Build{&impl->background, "background"},
-                         Build{&impl->floor, "floor"}, Build{&impl->floor_shadow, "floor_shadow"},
-                         Build{&impl->shadow, "shadow"}, Build{&impl->overlay, "overlay"},
-                         Build{&impl->composite, "composite"}}) {
-    const std::string name(b.name);
-    Result<Program> p = Program::build(name + ".vert", name + ".frag");
+  for (const Build& b : {Build{&impl->mesh, "mesh.vert", "mesh.frag"},
+                         Build{&impl->capsule, "impostor.vert", "capsule.frag"},
+                         Build{&impl->ellipsoid, "impostor.vert", "ellipsoid.frag"},
+                         Build{&impl->background, "background.vert", "background.frag"},
+                         Build{&impl->floor, "floor.vert", "floor.frag"},
+                         Build{&impl->floor_shadow, "floor_shadow.vert", "floor_shadow.frag"},
+                         Build{&impl->shadow, "shadow.vert", "shadow.frag"},
+                         Build{&impl->shadow_splat, "shadow_splat.vert", "shadow_splat.frag"},
+                         Build{&impl->overlay, "overlay.vert", "overlay.frag"},
+                         Build{&impl->composite, "fullscreen.vert", "composite.frag"},
+                         Build{&impl->skin, "skin.vert", "skin.frag"},
+                         Build{&impl->skin_shadow, "skin_shadow.vert", "shadow.frag"}}) {
+    Result<Program> p = Program::build(b.vertex, b.fragment);
     if (!p) return make_error(p.error());
     *b.program = std::move(p).value();
   }
-  Result<Program> skin = Program::build("skin.vert", "skin.frag");
-  if (!skin) return make_error(skin.error());
-  impl->skin = std::move(skin).value();
-  Result<Program> skin_shadow = Program::build("skin_shadow.vert", "shadow.frag");
-  if (!skin_shadow) return make_error(skin_shadow.error());
-  impl->skin_shadow = std::move(skin_shadow).value();
   SkinGpu::bind_bones_block(impl->skin);
   SkinGpu::bind_bones_block(impl->skin_shadow);
-  impl->cube = Mesh(make_cube());
-  for (auto [level, slices] :
-       {std::pair{&impl->fine, kFineSlices}, {&impl->coarse, kCoarseSlices}}) {
-    level->sphere = Mesh(make_sphere(slices, slices / 2));
-    level->cylinder = Mesh(make_cylinder(slices, true));
-    level->tube = Mesh(make_cylinder(slices, false));
-  }
+  impl->shapes = std::make_unique<ShapeBatch>();
   MeshData quad;
   quad.vertices = {-1, -1, 0, 0, 0, 1, 1, -1, 0, 0, 0, 1, 1, 1, 0, 0, 0, 1, -1, 1, 0, 0, 0, 1};
   quad.indices = {0, 1, 2, 0, 2, 3};
@@ -455,11 +401,11 @@ Result<std::unique_ptr<Renderer>> Renderer::create() {
 }
 
 // A frame: the environment (background, floor) from its cache or drawn anew, the character's
-// shadow multiplied onto the floor, then the character and its markers, multisampled, in the
-// screen rectangle they cover, resolved and composited over the environment. Full-screen passes
-// are what a software rasteriser pays for (with MSAA several times over), so only the small
-// rectangle around the character is multisampled, and the large floor is drawn again only when
-// the camera moves.
+// shadow map, then the character and its markers, multisampled, in the screen rectangle they
+// cover; last, one pass over the target composes the three (resolving the samples as it reads
+// them). Full-screen passes are what a software rasteriser pays for (with MSAA several times
+// over), so only the small rectangle around the character is multisampled, the large floor is
+// drawn again only when the camera moves, and the target is written once.
 void Renderer::draw(const Scene& scene, unsigned target_framebuffer) {
   Impl& r = *impl_;
   const int w = std::max(scene.viewport.width, 1), h = std::max(scene.viewport.height, 1);
@@ -515,9 +461,6 @@ void Renderer::draw(const Scene& scene, unsigned target_framebuffer) {
     r.env_key = env_key;
     r.env_valid = true;
   }
-  GL_CHECK(glBindFramebuffer(GL_READ_FRAMEBUFFER, r.env_fbo));
-  GL_CHECK(glBindFramebuffer(GL_DRAW_FRAMEBUFFER, target_framebuffer));
-  GL_CHECK(glBlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST));
 
   // the skin, uploaded when it is a new one, and its bones for this pose
   const bool skinned = posed && scene.skin;
@@ -527,6 +470,52 @@ void Renderer::draw(const Scene& scene, unsigned target_framebuffer) {
     skin_bone_transforms(*scene.skeleton, *scene.pose, r.bones);
     r.skin_gpu->set_bones(r.bones);
   }
+
+  // what the composite pass needs: the shadows on the floor, the character's rectangle
+  struct FloorShadow {
+    Vec2 center{0.0}, blob{1.0}, map_origin{0.0};
+    double half_size = 0, map_size = 0;
+    float blob_strength = 0;
+  } floor_shadow;
+  int rect[4] = {0, 0, 0, 0};  // x0, y0, x1, y1, GL's bottom-up pixels; empty: no character
+
+  // the environment copied to the target (a blit: no draw of llvmpipe's over the whole screen),
+  // and the character's shadows multiplied onto its floor; done as soon as the shadow map is, so
+  // the rasteriser's threads fill the target while the character is set up
+  auto environment_to_target = [&](bool with_shadow) {
+    GL_CHECK(glBindFramebuffer(GL_READ_FRAMEBUFFER, r.env_fbo));
+    GL_CHECK(glBindFramebuffer(GL_DRAW_FRAMEBUFFER, target_framebuffer));
+    GL_CHECK(glBlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST));
+    GL_CHECK(glBindFramebuffer(GL_FRAMEBUFFER, target_framebuffer));
+    GL_CHECK(glViewport(0, 0, w, h));
+    GL_CHECK(glBindVertexArray(r.empty_vao));
+    GL_CHECK(glActiveTexture(GL_TEXTURE0));
+    GL_CHECK(glEnable(GL_BLEND));
+    if (with_shadow) {
+      const FloorShadow& shadow = floor_shadow;
+      GL_CHECK(glBlendFunc(GL_ZERO, GL_SRC_COLOR));
+      const Program& fs = r.floor_shadow;
+      GL_CHECK(glUseProgram(fs.id()));
+      GL_CHECK(
+          glUniformMatrix4fv(fs.uniform("u_view_projection"), 1, GL_FALSE, glm::value_ptr(vpf)));
+      GL_CHECK(glUniform2f(fs.uniform("u_center"), float(shadow.center.x), float(shadow.center.y)));
+      GL_CHECK(glUniform1f(fs.uniform("u_half_size"), float(shadow.half_size)));
+      GL_CHECK(glUniform2f(fs.uniform("u_floor_center"), float(root.x), float(root.y)));
+      GL_CHECK(glUniform1f(fs.uniform("u_floor_half_size"), float(kFloorHalfSize * size)));
+      GL_CHECK(
+          glUniform2f(fs.uniform("u_blob_radius"), float(shadow.blob.x), float(shadow.blob.y)));
+      GL_CHECK(glUniform1f(fs.uniform("u_blob_strength"), shadow.blob_strength));
+      GL_CHECK(glUniform2f(fs.uniform("u_map_origin"), float(shadow.map_origin.x),
+                           float(shadow.map_origin.y)));
+      GL_CHECK(glUniform1f(fs.uniform("u_map_size"), float(shadow.map_size)));
+      GL_CHECK(glUniform1f(fs.uniform("u_shadow_opacity"), kShadowOpacity));
+      GL_CHECK(glUniform1i(fs.uniform("u_shadow_map"), 0));
+      GL_CHECK(glBindTexture(GL_TEXTURE_2D, r.shadow_map));
+      r.floor_quad.draw();
+    }
+    GL_CHECK(glBindTexture(GL_TEXTURE_2D, 0));
+    GL_CHECK(glDisable(GL_BLEND));
+  };
 
   if (posed) {
     // the shadow map: the shapes flattened from four light directions, on a square of floor
@@ -552,55 +541,49 @@ void Renderer::draw(const Scene& scene, unsigned target_framebuffer) {
     const glm::mat4 mf = to_float(map_from_world);
     // the skin's pass (skinned), then the shapes' (all of them, or the skin's rigid ones)
     const bool shapes = !skinned || !scene.skin->rigid_shapes.empty();
-    for (const Program* sh : {skinned ? &r.skin_shadow : nullptr, shapes ? &r.shadow : nullptr}) {
+    // a Vogel disc of directions (even coverage for any number of passes), one per channel, all
+    // drawn at once: each shape instanced once per direction, the channels blended with GL_MAX
+    float slopes[2 * kShadowPasses];
+    for (int k = 0; k < kShadowPasses; ++k) {
+      const double radius = kShadowSpread * std::sqrt((k + 0.5) / kShadowPasses);
+      const double angle = k * 2.39996322972865332;  // the golden angle, radians
+      slopes[2 * k] = float(shadow_slope.x + radius * std::cos(angle));
+      slopes[2 * k + 1] = float(shadow_slope.y + radius * std::sin(angle));
+    }
+    GL_CHECK(glEnable(GL_BLEND));
+    GL_CHECK(glBlendEquation(GL_MAX));
+    GL_CHECK(glBlendFunc(GL_ONE, GL_ONE));
+    if (shapes) r.shapes->collect(scene, /*lit=*/false, skinned ? scene.skin : nullptr);
+    for (const Program* sh : {skinned ? &r.skin_shadow : nullptr, shapes ? &r.shadow : nullptr,
+                              shapes ? &r.shadow_splat : nullptr}) {
       if (!sh) continue;
       GL_CHECK(glUseProgram(sh->id()));
       GL_CHECK(
           glUniformMatrix4fv(sh->uniform("u_map_from_world"), 1, GL_FALSE, glm::value_ptr(mf)));
-      for (int k = 0; k < kShadowPasses; ++k) {
-        // a Vogel disc of directions: even coverage for any number of passes
-        const double radius = kShadowSpread * std::sqrt((k + 0.5) / kShadowPasses);
-        const double angle = k * 2.39996322972865332;  // the golden angle, radians
-        const Vec3 slope =
-            shadow_slope + Vec3(radius * std::cos(angle), radius * std::sin(angle), 0);
-        GL_CHECK(glUniform2f(sh->uniform("u_slope"), float(slope.x), float(slope.y)));
-        GL_CHECK(glColorMask(k == 0, k == 1, k == 2, k == 3));
-        if (sh == &r.skin_shadow)
-          r.skin_gpu->draw();
-        else
-          r.draw_shapes(scene, *sh, false, skinned ? scene.skin : nullptr);
-      }
+      GL_CHECK(glUniform2fv(sh->uniform("u_slopes"), kShadowPasses, slopes));
+      if (sh == &r.skin_shadow)
+        r.skin_gpu->draw(kShadowPasses);
+      else if (sh == &r.shadow)
+        r.shapes->draw(kShadowPasses);
+      else
+        r.shapes->draw_splats(kShadowPasses);
     }
+    GL_CHECK(glBlendEquation(GL_FUNC_ADD));
+    GL_CHECK(glDisable(GL_BLEND));
     GL_CHECK(glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE));
 
-    // the shadows multiplied onto the floor in the target: the map's and a soft contact shadow
+    // the shadows the composite multiplies onto the floor: the map's and a soft contact shadow
     // under the character, fading with the contact as it rises off the floor
     const double blob_min = 0.08 * size;
     const Vec2 blob(std::max(half.x, blob_min) * 1.3, std::max(half.y, blob_min) * 1.3);
     const float lift = float(std::clamp(bounds.lo.z / (0.5 * size), 0.0, 1.0));
-    GL_CHECK(glBindFramebuffer(GL_FRAMEBUFFER, target_framebuffer));
-    GL_CHECK(glViewport(0, 0, w, h));
-    GL_CHECK(glEnable(GL_BLEND));
-    GL_CHECK(glBlendFunc(GL_ZERO, GL_SRC_COLOR));
-    const Program& fs = r.floor_shadow;
-    GL_CHECK(glUseProgram(fs.id()));
-    GL_CHECK(glUniformMatrix4fv(fs.uniform("u_view_projection"), 1, GL_FALSE, glm::value_ptr(vpf)));
-    GL_CHECK(glUniform2f(fs.uniform("u_center"), float(c.x), float(c.y)));
-    GL_CHECK(glUniform1f(fs.uniform("u_half_size"),
-                         float(std::max({map_half, 2.0 * blob.x, 2.0 * blob.y}))));
-    GL_CHECK(glUniform2f(fs.uniform("u_floor_center"), float(root.x), float(root.y)));
-    GL_CHECK(glUniform1f(fs.uniform("u_floor_half_size"), float(kFloorHalfSize * size)));
-    GL_CHECK(glUniform2f(fs.uniform("u_blob_radius"), float(blob.x), float(blob.y)));
-    GL_CHECK(glUniform1f(fs.uniform("u_blob_strength"), kBlobStrength * (1.0f - lift)));
-    GL_CHECK(glUniform2f(fs.uniform("u_map_origin"), float(c.x - map_half), float(c.y - map_half)));
-    GL_CHECK(glUniform1f(fs.uniform("u_map_size"), float(2.0 * map_half)));
-    GL_CHECK(glUniform1f(fs.uniform("u_shadow_opacity"), kShadowOpacity));
-    GL_CHECK(glUniform1i(fs.uniform("u_shadow_map"), 0));
-    GL_CHECK(glActiveTexture(GL_TEXTURE0));
-    GL_CHECK(glBindTexture(GL_TEXTURE_2D, r.shadow_map));
-    r.floor_quad.draw();
-    GL_CHECK(glBindTexture(GL_TEXTURE_2D, 0));
-    GL_CHECK(glDisable(GL_BLEND));
+    floor_shadow = {Vec2(c.x, c.y),
+                    blob,
+                    Vec2(c.x - map_half, c.y - map_half),
+                    std::max({map_half, 2.0 * blob.x, 2.0 * blob.y}),
+                    2.0 * map_half,
+                    kBlobStrength * (1.0f - lift)};
+    environment_to_target(true);
 
     // the rectangle the character and its markers cover (the whole viewport if the eye is
     // inside its bounds), in GL's bottom-up pixels
@@ -630,20 +613,25 @@ void Renderer::draw(const Scene& scene, unsigned target_framebuffer) {
     const int ry0 = whole ? 0 : std::clamp(h - int(std::ceil(y1 + kRectMargin)), 0, h);
     const int ry1 = whole ? h : std::clamp(h - int(std::floor(y0 - kRectMargin)), 0, h);
 
-    if (rx1 > rx0 && ry1 > ry0) {
-      // the character over transparent black, multisampled, in that rectangle only
+    if (rx1 > rx0 && ry1 > ry0 && r.ensure_scene_targets(rx1 - rx0, ry1 - ry0)) {
+      // the character over transparent black, multisampled, in that rectangle only: the
+      // target's corner is the rectangle's
       GL_CHECK(glBindFramebuffer(GL_FRAMEBUFFER, r.scene_fbo));
-      GL_CHECK(glViewport(0, 0, w, h));
-      GL_CHECK(glEnable(GL_SCISSOR_TEST));
-      GL_CHECK(glScissor(rx0, ry0, rx1 - rx0, ry1 - ry0));
+      GL_CHECK(glViewport(-rx0, -ry0, w, h));
       GL_CHECK(glClearColor(0, 0, 0, 0));
       GL_CHECK(glClearDepth(1.0));
-      GL_CHECK(glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT));
+      GL_CHECK(glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT));  // all of it: the fast clear
+      GL_CHECK(glEnable(GL_SCISSOR_TEST));
+      GL_CHECK(glScissor(0, 0, rx1 - rx0, ry1 - ry0));
       GL_CHECK(glEnable(GL_DEPTH_TEST));
       GL_CHECK(glDepthFunc(GL_LEQUAL));
       GL_CHECK(glEnable(GL_CULL_FACE));
       GL_CHECK(glCullFace(GL_BACK));
-      for (const Program* me : {skinned ? &r.skin : nullptr, shapes ? &r.mesh : nullptr}) {
+      if (shapes) r.shapes->collect(scene, /*lit=*/true, skinned ? scene.skin : nullptr);
+      const Program* lit_programs[4] = {skinned ? &r.skin : nullptr, shapes ? &r.mesh : nullptr,
+                                        shapes ? &r.ellipsoid : nullptr,
+                                        shapes ? &r.capsule : nullptr};
+      for (const Program* me : lit_programs) {
         if (!me) continue;
         GL_CHECK(glUseProgram(me->id()));
         GL_CHECK(
@@ -655,9 +643,23 @@ void Renderer::draw(const Scene& scene, unsigned target_framebuffer) {
             glUniform3f(me->uniform("u_fill_dir"), float(fill.x), float(fill.y), float(fill.z)));
         if (me == &r.skin) {
           GL_CHECK(glUniform1i(me->uniform("u_highlight_bone"), scene.highlight_link));
-          r.skin_gpu->draw();
+          r.skin_gpu->draw(1);
+        } else if (me == &r.mesh) {
+          r.shapes->draw(1);
         } else {
-          r.draw_shapes(scene, *me, true, skinned ? scene.skin : nullptr);
+          // the boxes' far faces; the edge's coverage becomes the sample mask, alpha then 1
+          GL_CHECK(glUniform1f(me->uniform("u_pixel_angle"),
+                               float(world_per_pixel(cam, scene.viewport, 1.0))));
+          GL_CHECK(glUniform1i(me->uniform("u_samples"), r.samples));
+          GL_CHECK(glCullFace(GL_FRONT));
+          if (r.samples > 0) {
+            GL_CHECK(glEnable(GL_SAMPLE_ALPHA_TO_COVERAGE));
+            GL_CHECK(glEnable(GL_SAMPLE_ALPHA_TO_ONE));
+          }
+          r.shapes->draw_ray_cast(me == &r.capsule);
+          GL_CHECK(glDisable(GL_SAMPLE_ALPHA_TO_COVERAGE));
+          GL_CHECK(glDisable(GL_SAMPLE_ALPHA_TO_ONE));
+          GL_CHECK(glCullFace(GL_BACK));
         }
       }
       GL_CHECK(glDisable(GL_CULL_FACE));
@@ -684,26 +686,38 @@ void Renderer::draw(const Scene& scene, unsigned target_framebuffer) {
       GL_CHECK(glDepthFunc(GL_LESS));
       GL_CHECK(glDisable(GL_BLEND));
 
-      // resolve the rectangle, then composite it over the target (premultiplied alpha)
-      GL_CHECK(glBindFramebuffer(GL_READ_FRAMEBUFFER, r.scene_fbo));
-      GL_CHECK(glBindFramebuffer(GL_DRAW_FRAMEBUFFER, r.resolve_fbo));
-      GL_CHECK(glBlitFramebuffer(rx0, ry0, rx1, ry1, rx0, ry0, rx1, ry1, GL_COLOR_BUFFER_BIT,
-                                 GL_NEAREST));
-      GL_CHECK(glBindFramebuffer(GL_FRAMEBUFFER, target_framebuffer));
-      GL_CHECK(glEnable(GL_BLEND));
-      GL_CHECK(glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA));
-      const Program& co = r.composite;
-      GL_CHECK(glUseProgram(co.id()));
-      GL_CHECK(glUniform1i(co.uniform("u_image"), 0));
-      GL_CHECK(glActiveTexture(GL_TEXTURE0));
-      GL_CHECK(glBindTexture(GL_TEXTURE_2D, r.resolve_texture));
-      GL_CHECK(glBindVertexArray(r.empty_vao));
-      GL_CHECK(glDrawArrays(GL_TRIANGLES, 0, 3));
-      GL_CHECK(glBindTexture(GL_TEXTURE_2D, 0));
-      GL_CHECK(glDisable(GL_BLEND));
       GL_CHECK(glDisable(GL_SCISSOR_TEST));
+      rect[0] = rx0;
+      rect[1] = ry0;
+      rect[2] = rx1;
+      rect[3] = ry1;
     }
   }
+
+  if (!posed) environment_to_target(false);
+  GL_CHECK(glBindFramebuffer(GL_FRAMEBUFFER, target_framebuffer));
+  GL_CHECK(glViewport(0, 0, w, h));
+  GL_CHECK(glEnable(GL_BLEND));
+  if (rect[2] > rect[0] && rect[3] > rect[1]) {
+    GL_CHECK(glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA));
+    GL_CHECK(glEnable(GL_SCISSOR_TEST));
+    GL_CHECK(glScissor(rect[0], rect[1], rect[2] - rect[0], rect[3] - rect[1]));
+    const Program& co = r.composite;
+    GL_CHECK(glUseProgram(co.id()));
+    GL_CHECK(glUniform1i(co.uniform("u_character_samples"), 0));
+    GL_CHECK(glUniform1i(co.uniform("u_character"), 1));
+    GL_CHECK(glUniform1i(co.uniform("u_samples"), r.samples));
+    GL_CHECK(glUniform2i(co.uniform("u_origin"), rect[0], rect[1]));
+    const GLenum unit = r.samples > 0 ? GL_TEXTURE0 : GL_TEXTURE1;
+    const GLenum kind = r.samples > 0 ? GL_TEXTURE_2D_MULTISAMPLE : GL_TEXTURE_2D;
+    GL_CHECK(glActiveTexture(unit));
+    GL_CHECK(glBindTexture(kind, r.scene_color));
+    GL_CHECK(glBindVertexArray(r.empty_vao));
+    GL_CHECK(glDrawArrays(GL_TRIANGLES, 0, 3));
+    GL_CHECK(glBindTexture(kind, 0));
+    GL_CHECK(glActiveTexture(GL_TEXTURE0));
+  }
+  GL_CHECK(glDisable(GL_BLEND));
 
   // leave the target bound and the state plain, for Dear ImGui and glReadPixels
   GL_CHECK(glBindFramebuffer(GL_FRAMEBUFFER, target_framebuffer));

@@ -3,8 +3,9 @@
 //
 // It knows nothing of windows: the GLFW window and the OSMesa context (`marionette render`, tests)
 // make a context current, load glad, create a Renderer and call draw(). The scene is drawn into an
-// internal multisampled framebuffer (MSAA, when the context offers it), resolved, and copied into
-// the target framebuffer, so both paths run the same draw calls and produce the same pixels.
+// internal multisampled framebuffer (MSAA, when the context offers it), then resolved and
+// composed into the target framebuffer, so both paths run the same draw calls and produce the same
+// pixels.
 #pragma once
 
 #include <memory>

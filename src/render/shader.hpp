@@ -3,6 +3,7 @@
 
 #include <span>
 #include <string>
+#include <vector>
 
 #include "gl.hpp"
 #include "marionette/result.hpp"
@@ -10,8 +11,10 @@
 namespace marionette::render {
 
 // The first line of a driver's info log as an error naming the shader file and line: Mesa's
-// "0:12(5): error: ..." becomes "shaders/NAME:12: error: ...".
-std::string shader_log_error(const std::string& name, const std::string& log);
+// "0:12(5): error: ..." becomes "shaders/NAME:12: error: ...", and "2:7(2): ..." names the
+// second file the shader included (`included`), line 7.
+std::string shader_log_error(const std::string& name, const std::string& log,
+                             const std::vector<std::string>& included = {});
 
 class Program {
  public:

@@ -88,10 +88,11 @@ void SkinGpu::set_bones(std::span<const Rigid> bones) {
   GL_CHECK(glBindBuffer(GL_UNIFORM_BUFFER, 0));
 }
 
-void SkinGpu::draw() const {
+void SkinGpu::draw(int instances) const {
   GL_CHECK(glBindBufferBase(GL_UNIFORM_BUFFER, kBonesBinding, ubo_));
   GL_CHECK(glBindVertexArray(vao_));
-  GL_CHECK(glDrawElements(GL_TRIANGLES, index_count_, GL_UNSIGNED_INT, nullptr));
+  GL_CHECK(
+      glDrawElementsInstanced(GL_TRIANGLES, index_count_, GL_UNSIGNED_INT, nullptr, instances));
   GL_CHECK(glBindVertexArray(0));
 }
 

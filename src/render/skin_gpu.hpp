@@ -29,8 +29,9 @@ class SkinGpu {
   std::uint64_t serial() const { return serial_; }
   // Sends T_b for every link (as floats) into the bone block.
   void set_bones(std::span<const Rigid> bones);
-  // Binds the bone block and draws the triangles with whatever skinning program is bound.
-  void draw() const;
+  // Binds the bone block and draws the triangles `instances` times with whatever skinning program
+  // is bound.
+  void draw(int instances) const;
   // Binds the bone block and draws every vertex once as a point (for transform feedback).
   void draw_points() const;
 

@@ -31,5 +31,17 @@ TEST(FrameStats, SummaryLeavesOutTheWarmupAndSortsOutliers) {
   EXPECT_NEAR(sum.fps, 80.0, 1e-6);
 }
 
+TEST(FrameStats, TheWorkIsSplitIntoUpdateAndDraw) {
+  FrameStats s;
+  for (int i = 0; i < FrameStats::kWarmupFrames; ++i) s.add(1.0, i, 0.5, 0.5);
+  const int start = FrameStats::kWarmupFrames;
+  for (int i = 0; i < 100; ++i) s.add(0.010, start + i * 0.0125, 0.001, 0.008);
+  EXPECT_NEAR(s.recent_update_ms(), 1.0, 1e-9);
+  EXPECT_NEAR(s.recent_draw_ms(), 8.0, 1e-9);
+  const FrameStats::Summary sum = s.summary();
+  EXPECT_NEAR(sum.mean_update_ms, 1.0, 1e-9);  // the warm-up's slow frames left out
+  EXPECT_NEAR(sum.mean_draw_ms, 8.0, 1e-9);
+}
+
 }  // namespace
 }  // namespace marionette::app

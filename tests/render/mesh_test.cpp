@@ -56,6 +56,18 @@ TEST(Mesh, SphereVerticesAreOnTheUnitSphere) {
   expect_outward(m, "sphere");
 }
 
+TEST(Mesh, HemisphereIsTheUpperHalfOfTheSphere) {
+  const MeshData m = make_hemisphere(16, 4);
+  EXPECT_EQ(m.vertex_count(), 17u * 5u);
+  float lowest = 1.0f;
+  for (std::uint32_t i = 0; i < m.vertex_count(); ++i) {
+    EXPECT_NEAR(glm::length(position(m, i)), 1.0f, 1e-6f);
+    lowest = std::min(lowest, position(m, i).z);
+  }
+  EXPECT_NEAR(lowest, 0.0f, 1e-6f);  // its rim is the equator, where a capsule's tube ends
+  expect_outward(m, "hemisphere");
+}
+
 TEST(Mesh, CylinderWithAndWithoutCaps) {
   const MeshData solid = make_cylinder(20, true);
   const MeshData tube = make_cylinder(20, false);

@@ -175,6 +175,10 @@ TEST(Shader, DriverLogsBecomeFileAndLineErrors) {
   EXPECT_EQ(render::shader_log_error("mesh.frag", "0:12(5): error: `foo' undeclared\nmore"),
             "shaders/mesh.frag:12: error: `foo' undeclared");
   EXPECT_EQ(render::shader_log_error("x.vert", "something else"), "shaders/x.vert: something else");
+  // an error in the file a shader includes names that file and its own line
+  EXPECT_EQ(render::shader_log_error("capsule.frag", "2:7(2): error: bad\n",
+                                     {"lighting.glsl", "impostor.glsl"}),
+            "shaders/impostor.glsl:7: error: bad");
   offscreen();  // a current context
   const Result<render::Program> missing = render::Program::build("nope.vert", "mesh.frag");
   ASSERT_FALSE(missing.ok());
