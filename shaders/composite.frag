@@ -11,10 +11,7 @@ out vec4 frag_color;
 void main() {
   ivec2 pixel = ivec2(gl_FragCoord.xy) - u_origin;
   vec4 c = vec4(0.0);
-  if (u_samples == 4) {  // unrolled: llvmpipe fetches a sample of a variable index slowly
-    c = 0.25 * (texelFetch(u_character_samples, pixel, 0) + texelFetch(u_character_samples, pixel, 1) +
-                texelFetch(u_character_samples, pixel, 2) + texelFetch(u_character_samples, pixel, 3));
-  } else if (u_samples > 0) {
+  if (u_samples > 0) {
     for (int s = 0; s < u_samples; ++s) c += texelFetch(u_character_samples, pixel, s);
     c /= float(u_samples);
   } else {

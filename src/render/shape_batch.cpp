@@ -11,6 +11,12 @@ namespace {
 
 constexpr GLuint kFirstInstanceLocation = 2;  // a_position and a_normal are 0 and 1
 
+// A matrix as the float columns the vertex shaders read.
+void copy_floats(const Mat4& m, float out[16]) {
+  for (int c = 0; c < 4; ++c)
+    for (int r = 0; r < 4; ++r) out[4 * c + r] = float(m[c][r]);
+}
+
 float linear_from_srgb(double c) {
   return static_cast<float>(std::pow(std::clamp(c, 0.0, 1.0), 2.2));
 }
@@ -46,6 +52,16 @@ int ShapeBatch::level_for(double radius_pixels) {
   return static_cast<int>(kLevelSlices.size()) - 1;
 }
 
+void ShapeBatch::add_ray_cast(const Mat4& world_from_shape, const Vec3& size, bool capsule,
+                              const glm::vec4& color) {
+  RayCast rc;
+  copy_floats(world_from_shape, rc.world_from_shape);
+  for (int k = 0; k < 3; ++k) rc.shape[k] = float(size[k]);
+  rc.shape[3] = capsule ? 1.0f : 0.0f;
+  for (int k = 0; k < 4; ++k) rc.color[k] = color[k];
+  ray_cast_.push_back(rc);
+}
+
 void ShapeBatch::add(int group, const Mat4& world_from_shape, const Vec3& offset, const Vec3& scale,
                      const glm::vec4& color) {
   Instance in;
@@ -55,8 +71,7 @@ void ShapeBatch::add(int group, const Mat4& world_from_shape, const Vec3& offset
   // inverse transpose of R S is R S^-1 for a rotation R and a scale S
   glm::dmat3 n(world_from_shape);
   for (int c = 0; c < 3; ++c) n[c] /= scale[c];
-  for (int c = 0; c < 4; ++c)
-    for (int r = 0; r < 4; ++r) in.world_from_mesh[4 * c + r] = float(world_from_mesh[c][r]);
+  copy_floats(world_from_mesh, in.world_from_mesh);
   for (int c = 0; c < 3; ++c)
     for (int r = 0; r < 3; ++r) in.normal_matrix[3 * c + r] = float(n[c][r]);
   for (int k = 0; k < 4; ++k) in.color[k] = color[k];
@@ -90,31 +105,14 @@ void ShapeBatch::collect(const Scene& scene, bool lit, const SkinMesh* skin) {
       const int at = level;
       if (lit && (shape.type == ShapeType::kSphere || shape.type == ShapeType::kEllipsoid ||
                   shape.type == ShapeType::kCapsule)) {
-        RayCast rc;
-        for (int c = 0; c < 4; ++c)
-          for (int r = 0; r < 4; ++r)
-            rc.world_from_shape[4 * c + r] = float(world_from_shape[c][r]);
         const bool capsule = shape.type == ShapeType::kCapsule;
-        const Vec3 k = capsule ? Vec3(h.x, h.x, h.z) : h;
-        rc.shape[0] = float(k.x);
-        rc.shape[1] = float(k.y);
-        rc.shape[2] = float(k.z);
-        rc.shape[3] = capsule ? 1.0f : 0.0f;
-        for (int c = 0; c < 4; ++c) rc.color[c] = color[c];
-        ray_cast_.push_back(rc);
+        add_ray_cast(world_from_shape, capsule ? Vec3(h.x, h.x, h.z) : h, capsule, color);
         continue;
       }
       if (!lit && (shape.type == ShapeType::kSphere || shape.type == ShapeType::kCapsule)) {
         // a shadow splat: a sphere is a capsule of no length
-        RayCast rc;
-        for (int c = 0; c < 4; ++c)
-          for (int r = 0; r < 4; ++r)
-            rc.world_from_shape[4 * c + r] = float(world_from_shape[c][r]);
-        rc.shape[0] = rc.shape[1] = float(h.x);
-        rc.shape[2] = shape.type == ShapeType::kCapsule ? float(h.z) : 0.0f;
-        rc.shape[3] = 1.0f;
-        for (int c = 0; c < 4; ++c) rc.color[c] = color[c];
-        ray_cast_.push_back(rc);
+        const double length = shape.type == ShapeType::kCapsule ? h.z : 0.0;
+        add_ray_cast(world_from_shape, Vec3(h.x, h.x, length), true, color);
         continue;
       }
       switch (shape.type) {

@@ -77,6 +77,9 @@ class ShapeBatch {
   };
 
   void point_ray_cast_attributes(std::size_t first, int repeat) const;
+  // size: an ellipsoid's semi-axes, or a capsule's radius, radius, half length
+  void add_ray_cast(const Mat4& world_from_shape, const Vec3& size, bool capsule,
+                    const glm::vec4& color);
   void add(int group, const Mat4& world_from_shape, const Vec3& offset, const Vec3& scale,
            const glm::vec4& color);
 
