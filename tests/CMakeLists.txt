@@ -114,7 +114,8 @@ if(TARGET marionette_headless)
     render/skin_gpu_test.cpp)
 endif()
 if(TARGET marionette_app)
-  marionette_add_gl_test(app_tests LABELS app LIBS marionette_app SOURCES app/frame_stats_test.cpp)
+  marionette_add_gl_test(app_tests LABELS app LIBS marionette_app SOURCES app/frame_stats_test.cpp
+  app/frame_schedule_test.cpp)
   # real windows under Xvfb: one at a time
   marionette_add_gl_test(window_e2e_tests LABELS app LOCK xvfb LIBS marionette_render SOURCES
     app/window_e2e_test.cpp app/window_skin_e2e_test.cpp)

@@ -1,6 +1,7 @@
 # marionette_app: the GLFW posing window (context, input, main loop) and the 'window' command.
 # Links GLFW and glad, never libGL: GLFW loads libGL by itself at run time.
 add_library(marionette_app STATIC
+  frame_schedule.cpp
   frame_stats.cpp
   glfw_window.cpp
   window_command.cpp

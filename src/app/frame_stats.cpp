@@ -61,6 +61,16 @@ FrameStats::Summary FrameStats::summary() const {
   s.max_ms = kMilliseconds * w.back();
   const double span = start_.back() - start_[kWarmupFrames];
   if (s.frames > 1 && span > 0.0) s.fps = (s.frames - 1) / span;
+  // slide a second over the starts: [start_[i], start_[i] + 1) holds frames i .. j-1
+  int worst = -1;
+  for (std::size_t i = kWarmupFrames, j = i; i < start_.size(); ++i) {
+    const double until = start_[i] + 1.0;
+    if (until > start_.back()) break;
+    while (j < start_.size() && start_[j] < until) ++j;
+    const int n = static_cast<int>(j - i);
+    if (worst < 0 || n < worst) worst = n;
+  }
+  s.worst_second_frames = std::max(worst, 0);
   return s;
 }
 

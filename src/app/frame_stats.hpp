@@ -34,6 +34,9 @@ class FrameStats {
     double mean_ms = 0.0, median_ms = 0.0, p95_ms = 0.0, max_ms = 0.0;
     double mean_update_ms = 0.0, mean_draw_ms = 0.0;
     double fps = 0.0;  // frames shown per second over the summarised frames
+    // The fewest frames started in any one second of the summarised frames (a second starting at
+    // a frame's start, and ending before the last frame did); 0 when they span less than a second.
+    int worst_second_frames = 0;
   };
   Summary summary() const;
 

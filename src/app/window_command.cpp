@@ -13,6 +13,7 @@
 #include <thread>
 
 #include "command.hpp"
+#include "frame_schedule.hpp"
 #include "frame_stats.hpp"
 #include "gl.hpp"
 #include "glfw_window.hpp"
@@ -293,7 +294,8 @@ void write_state(const std::string& path, const PosingSession& session,
   j.key("frame_ms").begin_object();
   j.key("frames").value(f.frames).key("mean").value(f.mean_ms).key("median").value(f.median_ms);
   j.key("p95").value(f.p95_ms).key("max").value(f.max_ms).key("fps").value(f.fps);
-  j.key("mean_update").value(f.mean_update_ms).key("mean_draw").value(f.mean_draw_ms).end_object();
+  j.key("mean_update").value(f.mean_update_ms).key("mean_draw").value(f.mean_draw_ms);
+  j.key("worst_second_frames").value(f.worst_second_frames).end_object();
   j.key("renderer").value(renderer).key("samples").value(samples);
   j.key("gl_errors").value(render::gl_error_count());
   j.end_object();
@@ -405,7 +407,7 @@ int run(const ParsedArgs& args, std::ostream&, std::ostream& err) {
   std::optional<render::Image> last_frame;
   const std::optional<std::string> screenshot = args.get("screenshot-out");
   double last = glfwGetTime();
-  double next_frame = last;  // when the next frame is due (frames keep to a schedule)
+  app::FrameSchedule schedule(max_fps, last);
   render::PanelStats shown;  // the figures in the panel, refreshed every kRefreshSeconds
   double shown_at = -1.0;
   for (int frame = 0; !glfwWindowShouldClose(w); ++frame) {
@@ -421,6 +423,7 @@ int run(const ParsedArgs& args, std::ostream&, std::ostream& err) {
     if (fw <= 0 || fh <= 0) {  // minimised
       std::this_thread::sleep_for(std::chrono::milliseconds(50));
       last = glfwGetTime();
+      schedule.restart(last);
       continue;
     }
     session.set_viewport({fw, fh});
@@ -450,13 +453,8 @@ int run(const ParsedArgs& args, std::ostream&, std::ostream& err) {
 
     stats.add(end - start, start, drawing - now, end - drawing);
 
-    // the next frame is due a frame interval after this one was (not after this one ended, which
-    // would lose the sleep's overshoot every frame); a late frame starts the schedule anew
-    if (max_fps > 0.0) {
-      next_frame += 1.0 / max_fps;
-      if (next_frame < end) next_frame = end;
-      std::this_thread::sleep_for(std::chrono::duration<double>(next_frame - end));
-    }
+    if (const double wait = schedule.wait(end); wait > 0.0)
+      std::this_thread::sleep_for(std::chrono::duration<double>(wait));
   }
 
   // nothing is lost on the way out: the recording is finished, the clip autosaved if unsaved

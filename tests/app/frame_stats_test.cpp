@@ -43,5 +43,25 @@ TEST(FrameStats, TheWorkIsSplitIntoUpdateAndDraw) {
   EXPECT_NEAR(sum.mean_draw_ms, 8.0, 1e-9);
 }
 
+TEST(FrameStats, TheWorstSecondCountsTheFramesOfItsSlowestSecond) {
+  FrameStats s;
+  for (int i = 0; i < FrameStats::kWarmupFrames; ++i) s.add(1.0, i);
+  // 3 s at 64 frames per second (times exact in binary), but no frame for the 25 from the 64th
+  const double start = FrameStats::kWarmupFrames;
+  for (int i = 0; i < 3 * 64; ++i)
+    if (i < 64 || i >= 64 + 25) s.add(0.005, start + i / 64.0);
+  const FrameStats::Summary sum = s.summary();
+  EXPECT_EQ(sum.frames, 3 * 64 - 25);
+  EXPECT_NEAR(sum.fps, (sum.frames - 1) / (3.0 - 1.0 / 64), 1e-9);
+  // the seconds that hold the whole gap have 64 - 25 frames
+  EXPECT_EQ(sum.worst_second_frames, 64 - 25);
+}
+
+TEST(FrameStats, NoWorstSecondInARunShorterThanASecond) {
+  FrameStats s;
+  for (int i = 0; i < FrameStats::kWarmupFrames + 50; ++i) s.add(0.005, i * 0.01);
+  EXPECT_EQ(s.summary().worst_second_frames, 0);
+}
+
 }  // namespace
 }  // namespace marionette::app
