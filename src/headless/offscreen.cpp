@@ -65,7 +65,9 @@ Result<render::Image> OffscreenRenderer::render(PosingSession& session, bool ui,
     io.DisplayFramebufferScale = ImVec2(1.0f, 1.0f);
     io.DeltaTime = kUiFrameSeconds;
     io.MousePos = ImVec2(-FLT_MAX, -FLT_MAX);  // no cursor: nothing hovered
-    for (int frame = 0; frame < kPanelWarmupFrames; ++frame) {
+    const bool settled = panel_size_.width == v.width && panel_size_.height == v.height;
+    panel_size_ = v;
+    for (int frame = 0; frame < (settled ? 1 : kPanelWarmupFrames); ++frame) {
       render::new_imgui_gl_frame();
       ImGui::NewFrame();
       render::build_panel(session, stats);

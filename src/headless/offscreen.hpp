@@ -17,8 +17,9 @@ namespace marionette::headless {
 
 class OffscreenRenderer {
  public:
-  // Frames of the panel built before the one that is kept: auto-sized ImGui windows take a frame
-  // or two to settle, as they do in the window.
+  // Frames of the panel built for the first frame drawn with it (and after a change of size):
+  // auto-sized ImGui windows take a frame or two to settle, as they do in the window. Later
+  // frames build it once, as the window does every frame.
   static constexpr int kPanelWarmupFrames = 3;
 
   static Result<std::unique_ptr<OffscreenRenderer>> create(const Viewport& viewport);
@@ -41,6 +42,7 @@ class OffscreenRenderer {
   std::unique_ptr<OsmesaContext> context_;
   std::unique_ptr<render::Renderer> renderer_;
   ImGuiContext* imgui_ = nullptr;  // created on the first frame with the panel
+  Viewport panel_size_{0, 0};      // the size the panel was last built for
 };
 
 }  // namespace marionette::headless

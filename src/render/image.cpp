@@ -21,13 +21,21 @@ void append_bytes(void* context, void* data, int size) {
 }  // namespace
 
 Image read_framebuffer(int width, int height) {
-  Image bottom_up(width, height);
-  GL_CHECK(glPixelStorei(GL_PACK_ALIGNMENT, 1));
-  GL_CHECK(glReadPixels(0, 0, width, height, GL_RGB, GL_UNSIGNED_BYTE, bottom_up.rgb.data()));
+  // read as RGBA, the framebuffer's own layout (a copy; RGB would be converted by the driver),
+  // then dropped to RGB and flipped top row first here
+  std::vector<std::uint8_t> rgba(static_cast<std::size_t>(width) * height * 4);
+  GL_CHECK(glPixelStorei(GL_PACK_ALIGNMENT, 4));
+  GL_CHECK(glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data()));
   Image image(width, height);
-  const std::size_t row = static_cast<std::size_t>(width) * 3;
-  for (int y = 0; y < height; ++y)
-    std::copy_n(bottom_up.rgb.data() + (height - 1 - y) * row, row, image.rgb.data() + y * row);
+  for (int y = 0; y < height; ++y) {
+    const std::uint8_t* in = rgba.data() + static_cast<std::size_t>(height - 1 - y) * width * 4;
+    std::uint8_t* out = image.rgb.data() + static_cast<std::size_t>(y) * width * 3;
+    for (int x = 0; x < width; ++x, in += 4, out += 3) {
+      out[0] = in[0];
+      out[1] = in[1];
+      out[2] = in[2];
+    }
+  }
   return image;
 }
 

@@ -2,6 +2,10 @@
 
 #include <imgui_impl_opengl3.h>
 
+#include <cstdint>
+
+#include "gl.hpp"
+
 namespace marionette::render {
 
 ImGuiContext* create_imgui_context() {
@@ -15,6 +19,9 @@ ImGuiContext* create_imgui_context() {
   style.FrameRounding = 3.0f;
   style.GrabRounding = 3.0f;
   style.WindowBorderSize = 0.0f;
+  // lines anti-aliased by geometry, not by texels read between those of the font atlas (it is
+  // sampled nearest: new_imgui_gl_frame)
+  style.AntiAliasedLinesUseTex = false;
   style.WindowPadding = ImVec2(10, 8);
   style.ItemSpacing = ImVec2(8, 5);
   style.Colors[ImGuiCol_WindowBg] = ImVec4(0.07f, 0.08f, 0.10f, 0.80f);
@@ -34,7 +41,20 @@ void shutdown_imgui_gl() {
 }
 
 void new_imgui_gl_frame() {
-  ImGui_ImplOpenGL3_NewFrame();
+  ImGui_ImplOpenGL3_NewFrame();  // makes the font atlas's texture on the first frame
+  // nearest texels: the panel's glyphs are drawn at their size on whole pixels, where nearest and
+  // bilinear filtering read the same texel, and a software rasteriser pays four times for
+  // bilinear on every pixel of the panel (its fills sample the atlas too)
+  const auto font =
+      static_cast<GLuint>(reinterpret_cast<std::uintptr_t>(ImGui::GetIO().Fonts->TexID));
+  if (font != 0) {
+    GLint bound = 0;
+    glGetIntegerv(GL_TEXTURE_BINDING_2D, &bound);
+    glBindTexture(GL_TEXTURE_2D, font);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    glBindTexture(GL_TEXTURE_2D, static_cast<GLuint>(bound));
+  }
 }
 
 void draw_imgui_gl() {

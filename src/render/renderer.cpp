@@ -30,6 +30,9 @@ constexpr int kShadowPasses = 4;     // one per RGBA channel; kPasses in shaders
 constexpr double kShadowSpread = 0.10;
 constexpr float kShadowOpacity = 0.34f;
 constexpr float kBlobStrength = 0.35f;  // darkening of the soft contact shadow at its centre
+// the contact shadow is drawn out to this many of its radii, where it darkens by
+// kBlobStrength * exp(-2.5 * 1.5^2) = 0.1% (a third of a level of 255)
+constexpr double kBlobReach = 1.5;
 // the floor extends this many characteristic lengths from the root, then fades out
 constexpr double kFloorHalfSize = 3.0;
 // the skin reaches a little beyond the link shapes (fillets at the joints), characteristic lengths
@@ -50,6 +53,13 @@ constexpr float kMarkerBias = 5.0f;       // markers are depth-tested this much 
 constexpr float kHiddenAlpha = 0.35f;     // opacity of the parts of markers behind surfaces
 // a pin's line is drawn once this many pixels of it show between its two markers
 constexpr double kLineMinPixels = 1.0;
+// The composite reads the character's samples only in the tiles of its rectangle that something
+// covers (a leg across the rectangle leaves most of it empty): tiles of this many pixels, a
+// shape's bounds taken in up to kMaxShapePieces pieces along its longest axis, and this many
+// pixels of margin around them for the anti-aliased edges.
+constexpr int kCompositeTile = 16;
+constexpr int kMaxShapePieces = 8;
+constexpr double kCompositeMargin = 3.0;
 
 const glm::vec4 kJointColor(0.96, 0.96, 0.94, 0.85);
 const glm::vec4 kPinPointColor(0.94, 0.27, 0.22, 1.0);
@@ -113,14 +123,14 @@ double decade_below(double x) {
 }  // namespace
 
 struct Renderer::Impl {
-  Program mesh, capsule, ellipsoid, background, floor, floor_shadow, shadow, shadow_splat, overlay,
-      composite;
+  Program mesh, capsule, ellipsoid, ellipsoid_quad, background, floor, floor_shadow, shadow,
+      shadow_splat, overlay, composite, copy;
   Program skin, skin_shadow;
   std::unique_ptr<SkinGpu> skin_gpu;   // the last skin drawn, uploaded
   std::vector<Rigid> bones;            // its bone transforms, per frame
   std::unique_ptr<ShapeBatch> shapes;  // the link shapes, instanced
   Mesh floor_quad;
-  GLuint empty_vao = 0, overlay_vao = 0, overlay_vbo = 0;
+  GLuint empty_vao = 0, overlay_vao = 0, overlay_vbo = 0, composite_vao = 0, composite_vbo = 0;
   // offscreen targets, viewport sized: the environment (background and floor, single-sampled,
   // kept while the camera stays) and the character (multisampled colour and depth); both are
   // textures the composite pass reads
@@ -132,6 +142,8 @@ struct Renderer::Impl {
   int max_samples = 0;
   int samples = 0;
   std::vector<OverlayVertex> tested, on_top;  // overlay vertices, rebuilt per frame
+  std::vector<unsigned char> tiles;           // the composite's tiles in use, per frame
+  std::vector<float> composite_quads;         // their runs, pixels, two triangles each
 
   // what the environment in env_fbo was drawn for
   struct EnvironmentKey {
@@ -150,6 +162,8 @@ struct Renderer::Impl {
     if (empty_vao) glDeleteVertexArrays(1, &empty_vao);
     if (overlay_vao) glDeleteVertexArrays(1, &overlay_vao);
     if (overlay_vbo) glDeleteBuffers(1, &overlay_vbo);
+    if (composite_vao) glDeleteVertexArrays(1, &composite_vao);
+    if (composite_vbo) glDeleteBuffers(1, &composite_vbo);
     if (shadow_fbo) glDeleteFramebuffers(1, &shadow_fbo);
     if (shadow_map) glDeleteTextures(1, &shadow_map);
   }
@@ -228,7 +242,7 @@ struct Renderer::Impl {
                                       scene_color, 0));
       GL_CHECK(glGenRenderbuffers(1, &scene_depth));
       GL_CHECK(glBindRenderbuffer(GL_RENDERBUFFER, scene_depth));
-      GL_CHECK(glRenderbufferStorageMultisample(GL_RENDERBUFFER, s, GL_DEPTH_COMPONENT24, cw, ch));
+      GL_CHECK(glRenderbufferStorageMultisample(GL_RENDERBUFFER, s, GL_DEPTH_COMPONENT32F, cw, ch));
       GL_CHECK(glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER,
                                          scene_depth));
       if (glCheckFramebufferStatus(GL_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE) {
@@ -310,6 +324,97 @@ struct Renderer::Impl {
     }
   }
 
+  // The tiles of the rectangle [x0, x1) x [y0, y1) (GL's bottom-up pixels) that the character's
+  // shapes and markers may cover, as quads in composite_quads.
+  void build_composite_quads(const Scene& scene, const glm::dmat4& view_projection, int x0, int y0,
+                             int x1, int y1) {
+    const int w = std::max(scene.viewport.width, 1), h = std::max(scene.viewport.height, 1);
+    const int nx = (x1 - x0 + kCompositeTile - 1) / kCompositeTile;
+    const int ny = (y1 - y0 + kCompositeTile - 1) / kCompositeTile;
+    tiles.assign(static_cast<std::size_t>(nx) * ny, 0);
+    // marks the tiles a pixel box overlaps (with the margin)
+    auto mark = [&](double lo_x, double lo_y, double hi_x, double hi_y) {
+      const int tx0 = std::max(int(std::floor((lo_x - kCompositeMargin - x0) / kCompositeTile)), 0);
+      const int ty0 = std::max(int(std::floor((lo_y - kCompositeMargin - y0) / kCompositeTile)), 0);
+      const int tx1 =
+          std::min(int(std::floor((hi_x + kCompositeMargin - x0) / kCompositeTile)), nx - 1);
+      const int ty1 =
+          std::min(int(std::floor((hi_y + kCompositeMargin - y0) / kCompositeTile)), ny - 1);
+      for (int ty = ty0; ty <= ty1; ++ty)
+        std::fill_n(tiles.begin() + ty * nx + tx0, std::max(tx1 - tx0 + 1, 0), 1);
+    };
+    bool everywhere = scene.skin != nullptr;  // the skin reaches beyond the shapes
+    const Skeleton& s = *scene.skeleton;
+    for (int i = 0; i < s.link_count() && !everywhere; ++i) {
+      for (const Shape& shape : s.link(i).shapes) {
+        const Rigid world_from_shape = scene.pose->world_from_body[i] * shape.body_from_shape;
+        // the shape's box in its frame, cut into pieces along its longest axis
+        const Vec3& hs = shape.half_size;
+        Vec3 e = hs;
+        if (shape.type == ShapeType::kSphere) e = Vec3(hs.x);
+        if (shape.type == ShapeType::kCylinder) e = Vec3(hs.x, hs.x, hs.z);
+        if (shape.type == ShapeType::kCapsule) e = Vec3(hs.x, hs.x, hs.z + hs.x);
+        int axis = 0;
+        for (int k = 1; k < 3; ++k)
+          if (e[k] > e[axis]) axis = k;
+        const double thickest = std::max({e[(axis + 1) % 3], e[(axis + 2) % 3], 1e-9});
+        const int pieces = std::clamp(int(std::ceil(e[axis] / thickest)), 1, kMaxShapePieces);
+        Vec3 piece = e;
+        piece[axis] = e[axis] / pieces;
+        for (int p = 0; p < pieces && !everywhere; ++p) {
+          Vec3 center(0.0);
+          center[axis] = -e[axis] + (2 * p + 1) * piece[axis];
+          double lo_x = w, lo_y = h, hi_x = 0, hi_y = 0;
+          for (int k = 0; k < 8; ++k) {
+            const Vec3 corner =
+                center + Vec3((k & 1) ? piece.x : -piece.x, (k & 2) ? piece.y : -piece.y,
+                              (k & 4) ? piece.z : -piece.z);
+            const glm::dvec4 clip =
+                view_projection * glm::dvec4(world_from_shape.apply(corner), 1.0);
+            if (!(clip.w > 1e-9)) {
+              everywhere = true;  // behind the eye: its image is unbounded
+              break;
+            }
+            const double px = (0.5 * clip.x / clip.w + 0.5) * w,
+                         py = (0.5 * clip.y / clip.w + 0.5) * h;
+            lo_x = std::min(lo_x, px);
+            hi_x = std::max(hi_x, px);
+            lo_y = std::min(lo_y, py);
+            hi_y = std::max(hi_y, py);
+          }
+          mark(lo_x, lo_y, hi_x, hi_y);
+        }
+      }
+    }
+    if (everywhere) std::fill(tiles.begin(), tiles.end(), 1);
+    // the markers' triangles (top-down pixels)
+    for (const auto* list : {&tested, &on_top})
+      for (std::size_t v = 0; v + 3 <= list->size(); v += 3) {
+        const OverlayVertex* t = list->data() + v;
+        const double lo_x = std::min({t[0].pixel[0], t[1].pixel[0], t[2].pixel[0]});
+        const double hi_x = std::max({t[0].pixel[0], t[1].pixel[0], t[2].pixel[0]});
+        const double lo_y = h - std::max({t[0].pixel[1], t[1].pixel[1], t[2].pixel[1]});
+        const double hi_y = h - std::min({t[0].pixel[1], t[1].pixel[1], t[2].pixel[1]});
+        mark(lo_x, lo_y, hi_x, hi_y);
+      }
+    // each row's runs of marked tiles, one quad each
+    composite_quads.clear();
+    for (int ty = 0; ty < ny; ++ty)
+      for (int tx = 0; tx < nx;) {
+        if (!tiles[ty * nx + tx]) {
+          ++tx;
+          continue;
+        }
+        const int run = tx;
+        while (tx < nx && tiles[ty * nx + tx]) ++tx;
+        const float qx0 = float(x0 + run * kCompositeTile), qy0 = float(y0 + ty * kCompositeTile);
+        const float qx1 = float(std::min(x0 + tx * kCompositeTile, x1));
+        const float qy1 = float(std::min(y0 + (ty + 1) * kCompositeTile, y1));
+        composite_quads.insert(composite_quads.end(),
+                               {qx0, qy0, qx1, qy0, qx1, qy1, qx0, qy0, qx1, qy1, qx0, qy1});
+      }
+  }
+
   void draw_overlay_list(const std::vector<OverlayVertex>& list) const {
     if (list.empty()) return;
     GL_CHECK(glBindBuffer(GL_ARRAY_BUFFER, overlay_vbo));
@@ -337,13 +442,15 @@ Result<std::unique_ptr<Renderer>> Renderer::create() {
   for (const Build& b : {Build{&impl->mesh, "mesh.vert", "mesh.frag"},
                          Build{&impl->capsule, "impostor.vert", "capsule.frag"},
                          Build{&impl->ellipsoid, "impostor.vert", "ellipsoid.frag"},
+                         Build{&impl->ellipsoid_quad, "impostor_quad.vert", "ellipsoid.frag"},
                          Build{&impl->background, "background.vert", "background.frag"},
                          Build{&impl->floor, "floor.vert", "floor.frag"},
                          Build{&impl->floor_shadow, "floor_shadow.vert", "floor_shadow.frag"},
                          Build{&impl->shadow, "shadow.vert", "shadow.frag"},
                          Build{&impl->shadow_splat, "shadow_splat.vert", "shadow_splat.frag"},
                          Build{&impl->overlay, "overlay.vert", "overlay.frag"},
-                         Build{&impl->composite, "fullscreen.vert", "composite.frag"},
+                         Build{&impl->composite, "composite.vert", "composite.frag"},
+                         Build{&impl->copy, "background.vert", "copy.frag"},
                          Build{&impl->skin, "skin.vert", "skin.frag"},
                          Build{&impl->skin_shadow, "skin_shadow.vert", "shadow.frag"}}) {
     Result<Program> p = Program::build(b.vertex, b.fragment);
@@ -378,6 +485,12 @@ Result<std::unique_ptr<Renderer>> Renderer::create() {
     GL_CHECK(glVertexAttribPointer(a.location, a.size, GL_FLOAT, GL_FALSE, stride,
                                    reinterpret_cast<const void*>(a.offset)));
   }
+  GL_CHECK(glGenVertexArrays(1, &impl->composite_vao));
+  GL_CHECK(glGenBuffers(1, &impl->composite_vbo));
+  GL_CHECK(glBindVertexArray(impl->composite_vao));
+  GL_CHECK(glBindBuffer(GL_ARRAY_BUFFER, impl->composite_vbo));
+  GL_CHECK(glEnableVertexAttribArray(0));
+  GL_CHECK(glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 2 * sizeof(float), nullptr));
   GL_CHECK(glBindVertexArray(0));
   GL_CHECK(glGetIntegerv(GL_MAX_SAMPLES, &impl->max_samples));
 
@@ -479,17 +592,18 @@ void Renderer::draw(const Scene& scene, unsigned target_framebuffer) {
   } floor_shadow;
   int rect[4] = {0, 0, 0, 0};  // x0, y0, x1, y1, GL's bottom-up pixels; empty: no character
 
-  // the environment copied to the target (a blit: no draw of llvmpipe's over the whole screen),
-  // and the character's shadows multiplied onto its floor; done as soon as the shadow map is, so
-  // the rasteriser's threads fill the target while the character is set up
+  // the environment copied to the target, and the character's shadows multiplied onto its floor;
+  // done as soon as the shadow map is, so the rasteriser's threads fill the target while the
+  // character is set up
   auto environment_to_target = [&](bool with_shadow) {
-    GL_CHECK(glBindFramebuffer(GL_READ_FRAMEBUFFER, r.env_fbo));
-    GL_CHECK(glBindFramebuffer(GL_DRAW_FRAMEBUFFER, target_framebuffer));
-    GL_CHECK(glBlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST));
     GL_CHECK(glBindFramebuffer(GL_FRAMEBUFFER, target_framebuffer));
     GL_CHECK(glViewport(0, 0, w, h));
     GL_CHECK(glBindVertexArray(r.empty_vao));
     GL_CHECK(glActiveTexture(GL_TEXTURE0));
+    GL_CHECK(glUseProgram(r.copy.id()));
+    GL_CHECK(glUniform1i(r.copy.uniform("u_image"), 0));
+    GL_CHECK(glBindTexture(GL_TEXTURE_2D, r.env_color));
+    GL_CHECK(glDrawArrays(GL_TRIANGLES, 0, 3));
     GL_CHECK(glEnable(GL_BLEND));
     if (with_shadow) {
       const FloorShadow& shadow = floor_shadow;
@@ -580,7 +694,7 @@ void Renderer::draw(const Scene& scene, unsigned target_framebuffer) {
     floor_shadow = {Vec2(c.x, c.y),
                     blob,
                     Vec2(c.x - map_half, c.y - map_half),
-                    std::max({map_half, 2.0 * blob.x, 2.0 * blob.y}),
+                    std::max({map_half, kBlobReach * blob.x, kBlobReach * blob.y}),
                     2.0 * map_half,
                     kBlobStrength * (1.0f - lift)};
     environment_to_target(true);
@@ -628,7 +742,8 @@ void Renderer::draw(const Scene& scene, unsigned target_framebuffer) {
       GL_CHECK(glEnable(GL_CULL_FACE));
       GL_CHECK(glCullFace(GL_BACK));
       if (shapes) r.shapes->collect(scene, /*lit=*/true, skinned ? scene.skin : nullptr);
-      const Program* lit_programs[4] = {skinned ? &r.skin : nullptr, shapes ? &r.mesh : nullptr,
+      const Program* lit_programs[5] = {skinned ? &r.skin : nullptr, shapes ? &r.mesh : nullptr,
+                                        shapes ? &r.ellipsoid_quad : nullptr,
                                         shapes ? &r.ellipsoid : nullptr,
                                         shapes ? &r.capsule : nullptr};
       for (const Program* me : lit_programs) {
@@ -647,7 +762,8 @@ void Renderer::draw(const Scene& scene, unsigned target_framebuffer) {
         } else if (me == &r.mesh) {
           r.shapes->draw(1);
         } else {
-          // the boxes' far faces; the edge's coverage becomes the sample mask, alpha then 1
+          // the boxes' far faces (the rectangles face either way); the edge's coverage becomes
+          // the sample mask, alpha then 1
           GL_CHECK(glUniform1f(me->uniform("u_pixel_angle"),
                                float(world_per_pixel(cam, scene.viewport, 1.0))));
           GL_CHECK(glUniform1i(me->uniform("u_samples"), r.samples));
@@ -656,7 +772,23 @@ void Renderer::draw(const Scene& scene, unsigned target_framebuffer) {
             GL_CHECK(glEnable(GL_SAMPLE_ALPHA_TO_COVERAGE));
             GL_CHECK(glEnable(GL_SAMPLE_ALPHA_TO_ONE));
           }
-          r.shapes->draw_ray_cast(me == &r.capsule);
+          using Draw = ShapeBatch::RayCastDraw;
+          if (me == &r.ellipsoid_quad) {
+            const double t = std::tan(0.5 * cam.fov_y);
+            const Vec3 ray_right = cam.right() * (t * scene.viewport.aspect());
+            const Vec3 ray_up = cam.up() * t;
+            GL_CHECK(glUniform3f(me->uniform("u_forward"), float(f.x), float(f.y), float(f.z)));
+            GL_CHECK(glUniform3f(me->uniform("u_ray_right"), float(ray_right.x), float(ray_right.y),
+                                 float(ray_right.z)));
+            GL_CHECK(glUniform3f(me->uniform("u_ray_up"), float(ray_up.x), float(ray_up.y),
+                                 float(ray_up.z)));
+            GL_CHECK(glUniform2f(me->uniform("u_viewport"), float(w), float(h)));
+            GL_CHECK(glDisable(GL_CULL_FACE));
+            r.shapes->draw_ray_cast(Draw::kEllipsoidQuads);
+            GL_CHECK(glEnable(GL_CULL_FACE));
+          } else {
+            r.shapes->draw_ray_cast(me == &r.capsule ? Draw::kCapsuleBoxes : Draw::kEllipsoidBoxes);
+          }
           GL_CHECK(glDisable(GL_SAMPLE_ALPHA_TO_COVERAGE));
           GL_CHECK(glDisable(GL_SAMPLE_ALPHA_TO_ONE));
           GL_CHECK(glCullFace(GL_BACK));
@@ -687,6 +819,7 @@ void Renderer::draw(const Scene& scene, unsigned target_framebuffer) {
       GL_CHECK(glDisable(GL_BLEND));
 
       GL_CHECK(glDisable(GL_SCISSOR_TEST));
+      r.build_composite_quads(scene, vp, rx0, ry0, rx1, ry1);
       rect[0] = rx0;
       rect[1] = ry0;
       rect[2] = rx1;
@@ -698,12 +831,11 @@ void Renderer::draw(const Scene& scene, unsigned target_framebuffer) {
   GL_CHECK(glBindFramebuffer(GL_FRAMEBUFFER, target_framebuffer));
   GL_CHECK(glViewport(0, 0, w, h));
   GL_CHECK(glEnable(GL_BLEND));
-  if (rect[2] > rect[0] && rect[3] > rect[1]) {
+  if (rect[2] > rect[0] && rect[3] > rect[1] && !r.composite_quads.empty()) {
     GL_CHECK(glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA));
-    GL_CHECK(glEnable(GL_SCISSOR_TEST));
-    GL_CHECK(glScissor(rect[0], rect[1], rect[2] - rect[0], rect[3] - rect[1]));
     const Program& co = r.composite;
     GL_CHECK(glUseProgram(co.id()));
+    GL_CHECK(glUniform2f(co.uniform("u_viewport"), float(w), float(h)));
     GL_CHECK(glUniform1i(co.uniform("u_character_samples"), 0));
     GL_CHECK(glUniform1i(co.uniform("u_character"), 1));
     GL_CHECK(glUniform1i(co.uniform("u_samples"), r.samples));
@@ -712,8 +844,12 @@ void Renderer::draw(const Scene& scene, unsigned target_framebuffer) {
     const GLenum kind = r.samples > 0 ? GL_TEXTURE_2D_MULTISAMPLE : GL_TEXTURE_2D;
     GL_CHECK(glActiveTexture(unit));
     GL_CHECK(glBindTexture(kind, r.scene_color));
-    GL_CHECK(glBindVertexArray(r.empty_vao));
-    GL_CHECK(glDrawArrays(GL_TRIANGLES, 0, 3));
+    GL_CHECK(glBindVertexArray(r.composite_vao));
+    GL_CHECK(glBindBuffer(GL_ARRAY_BUFFER, r.composite_vbo));
+    GL_CHECK(glBufferData(GL_ARRAY_BUFFER,
+                          static_cast<GLsizeiptr>(r.composite_quads.size() * sizeof(float)),
+                          r.composite_quads.data(), GL_STREAM_DRAW));
+    GL_CHECK(glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(r.composite_quads.size() / 2)));
     GL_CHECK(glBindTexture(kind, 0));
     GL_CHECK(glActiveTexture(GL_TEXTURE0));
   }

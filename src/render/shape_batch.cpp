@@ -53,13 +53,14 @@ int ShapeBatch::level_for(double radius_pixels) {
 }
 
 void ShapeBatch::add_ray_cast(const Mat4& world_from_shape, const Vec3& size, bool capsule,
-                              const glm::vec4& color) {
+                              const glm::vec4& color, RayCastDraw draw) {
   RayCast rc;
   copy_floats(world_from_shape, rc.world_from_shape);
   for (int k = 0; k < 3; ++k) rc.shape[k] = float(size[k]);
   rc.shape[3] = capsule ? 1.0f : 0.0f;
   for (int k = 0; k < 4; ++k) rc.color[k] = color[k];
   ray_cast_.push_back(rc);
+  ray_cast_draw_.push_back(static_cast<unsigned char>(draw));
 }
 
 void ShapeBatch::add(int group, const Mat4& world_from_shape, const Vec3& offset, const Vec3& scale,
@@ -81,6 +82,7 @@ void ShapeBatch::add(int group, const Mat4& world_from_shape, const Vec3& offset
 void ShapeBatch::collect(const Scene& scene, bool lit, const SkinMesh* skin) {
   for (auto& list : by_mesh_) list.clear();
   ray_cast_.clear();
+  ray_cast_draw_.clear();
   const int levels = static_cast<int>(kLevelSlices.size());
   const int cube_group = kKinds * levels;
   const Skeleton& s = *scene.skeleton;
@@ -106,13 +108,21 @@ void ShapeBatch::collect(const Scene& scene, bool lit, const SkinMesh* skin) {
       if (lit && (shape.type == ShapeType::kSphere || shape.type == ShapeType::kEllipsoid ||
                   shape.type == ShapeType::kCapsule)) {
         const bool capsule = shape.type == ShapeType::kCapsule;
-        add_ray_cast(world_from_shape, capsule ? Vec3(h.x, h.x, h.z) : h, capsule, color);
+        // a rectangle needs the whole shape in front of the eye (with room to spare)
+        const double reach = std::max({h.x, h.y, h.z});
+        const double depth = dot(placed.translation - cam.eye(), cam.forward());
+        const RayCastDraw draw = capsule ? RayCastDraw::kCapsuleBoxes
+                                 : depth - reach > kQuadNearClips * cam.near_clip()
+                                     ? RayCastDraw::kEllipsoidQuads
+                                     : RayCastDraw::kEllipsoidBoxes;
+        add_ray_cast(world_from_shape, capsule ? Vec3(h.x, h.x, h.z) : h, capsule, color, draw);
         continue;
       }
       if (!lit && (shape.type == ShapeType::kSphere || shape.type == ShapeType::kCapsule)) {
         // a shadow splat: a sphere is a capsule of no length
         const double length = shape.type == ShapeType::kCapsule ? h.z : 0.0;
-        add_ray_cast(world_from_shape, Vec3(h.x, h.x, length), true, color);
+        add_ray_cast(world_from_shape, Vec3(h.x, h.x, length), true, color,
+                     RayCastDraw::kCapsuleBoxes);
         continue;
       }
       switch (shape.type) {
@@ -139,11 +149,18 @@ void ShapeBatch::collect(const Scene& scene, bool lit, const SkinMesh* skin) {
       }
     }
   }
-  // the ellipsoids first, then the capsules
-  ellipsoids_ = static_cast<std::size_t>(
-      std::stable_partition(ray_cast_.begin(), ray_cast_.end(),
-                            [](const RayCast& rc) { return rc.shape[3] < 0.5f; }) -
-      ray_cast_.begin());
+  // the ellipsoids drawn as rectangles first, then those drawn as boxes, then the capsules
+  {
+    std::array<std::size_t, 3> counts{};
+    for (unsigned char d : ray_cast_draw_) ++counts[d];
+    std::array<std::size_t, 3> at{0, counts[0], counts[0] + counts[1]};
+    sorted_.resize(ray_cast_.size());
+    for (std::size_t k = 0; k < ray_cast_.size(); ++k)
+      sorted_[at[ray_cast_draw_[k]]++] = ray_cast_[k];
+    ray_cast_.swap(sorted_);
+    quads_ = counts[0];
+    ellipsoids_ = counts[0] + counts[1];
+  }
   // one buffer, the instances of each mesh together
   packed_.clear();
   groups_.clear();
@@ -168,13 +185,20 @@ void ShapeBatch::collect(const Scene& scene, bool lit, const SkinMesh* skin) {
   GL_CHECK(glBindBuffer(GL_ARRAY_BUFFER, 0));
 }
 
-void ShapeBatch::draw_ray_cast(bool capsules) const {
-  const std::size_t first = capsules ? ellipsoids_ : 0;
-  const std::size_t count = capsules ? ray_cast_.size() - ellipsoids_ : ellipsoids_;
+void ShapeBatch::draw_ray_cast(RayCastDraw which) const {
+  const std::size_t starts[4] = {0, quads_, ellipsoids_, ray_cast_.size()};
+  const auto k = static_cast<std::size_t>(which);
+  const std::size_t first = starts[k], count = starts[k + 1] - starts[k];
   if (count == 0) return;
-  cube_.bind();
-  point_ray_cast_attributes(first, 1);
-  cube_.draw_instanced(static_cast<GLsizei>(count));
+  if (which == RayCastDraw::kEllipsoidQuads) {
+    GL_CHECK(glBindVertexArray(splat_vao_));
+    point_ray_cast_attributes(first, 1);
+    GL_CHECK(glDrawArraysInstanced(GL_TRIANGLES, 0, 6, static_cast<GLsizei>(count)));
+  } else {
+    cube_.bind();
+    point_ray_cast_attributes(first, 1);
+    cube_.draw_instanced(static_cast<GLsizei>(count));
+  }
   GL_CHECK(glBindBuffer(GL_ARRAY_BUFFER, 0));
   GL_CHECK(glBindVertexArray(0));
 }

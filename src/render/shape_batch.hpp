@@ -47,13 +47,22 @@ class ShapeBatch {
   // instance `repeat` times in a row (gl_InstanceID / repeat is the shape, gl_InstanceID % repeat
   // the repetition).
   void draw(int repeat) const;
-  // Draws the collected ray-cast capsules' (or ellipsoids' and spheres') boxes with the bound
-  // program (shaders/impostor.vert's attributes).
-  void draw_ray_cast(bool capsules) const;
+  // The lit ray-cast shapes, by how they are drawn.
+  enum class RayCastDraw {
+    kEllipsoidQuads,  // spheres and ellipsoids wholly in front of the eye: a screen rectangle
+    kEllipsoidBoxes,  // the other spheres and ellipsoids: a box
+    kCapsuleBoxes,    // capsules: a box
+  };
+  // Draws the collected ray-cast shapes of one kind with the bound program (the boxes:
+  // shaders/impostor.vert's attributes; the rectangles: shaders/impostor_quad.vert's).
+  void draw_ray_cast(RayCastDraw which) const;
   // Shadows: draws the collected spheres' and capsules' splats (a quad each, shadow_splat.vert's
   // attributes), each `repeat` times in a row.
   void draw_splats(int repeat) const;
 
+  // A sphere or ellipsoid is drawn as a screen rectangle when its nearest point is at least this
+  // many near-clip distances in front of the eye (else as a box).
+  static constexpr double kQuadNearClips = 2.0;
   // The level (index into kLevelSlices) for a curved shape of `radius_pixels` on screen.
   static int level_for(double radius_pixels);
 
@@ -79,7 +88,7 @@ class ShapeBatch {
   void point_ray_cast_attributes(std::size_t first, int repeat) const;
   // size: an ellipsoid's semi-axes, or a capsule's radius, radius, half length
   void add_ray_cast(const Mat4& world_from_shape, const Vec3& size, bool capsule,
-                    const glm::vec4& color);
+                    const glm::vec4& color, RayCastDraw draw);
   void add(int group, const Mat4& world_from_shape, const Vec3& offset, const Vec3& scale,
            const glm::vec4& color);
 
@@ -89,8 +98,12 @@ class ShapeBatch {
   std::array<std::vector<Instance>, kKinds * kLevelSlices.size() + 1> by_mesh_;
   std::vector<Instance> packed_;
   std::vector<Group> groups_;
-  std::vector<RayCast> ray_cast_;  // the ellipsoids, then the capsules (all of them for shadows)
-  std::size_t ellipsoids_ = 0;
+  // lit: the ellipsoids drawn as rectangles, those drawn as boxes, then the capsules; shadows: the
+  // spheres and capsules
+  std::vector<RayCast> ray_cast_;
+  std::vector<unsigned char> ray_cast_draw_;  // each one's RayCastDraw, while collecting
+  std::vector<RayCast> sorted_;               // ray_cast_ sorted by it (swapped in)
+  std::size_t quads_ = 0, ellipsoids_ = 0;    // where the boxed ellipsoids and capsules start
   GLuint buffer_ = 0, ray_cast_buffer_ = 0;
   GLuint splat_vao_ = 0;  // no vertex attributes: a splat's corners come from gl_VertexID
 };
