@@ -123,8 +123,8 @@ double decade_below(double x) {
 }  // namespace
 
 struct Renderer::Impl {
-  Program mesh, capsule, ellipsoid, ellipsoid_quad, background, floor, floor_shadow, shadow,
-      shadow_splat, overlay, composite, copy;
+  Program mesh, capsule, capsule_quad, ellipsoid, ellipsoid_quad, background, floor, floor_shadow,
+      shadow, shadow_splat, overlay, composite, copy;
   Program skin, skin_shadow;
   std::unique_ptr<SkinGpu> skin_gpu;   // the last skin drawn, uploaded
   std::vector<Rigid> bones;            // its bone transforms, per frame
@@ -443,6 +443,7 @@ Result<std::unique_ptr<Renderer>> Renderer::create() {
                          Build{&impl->capsule, "impostor.vert", "capsule.frag"},
                          Build{&impl->ellipsoid, "impostor.vert", "ellipsoid.frag"},
                          Build{&impl->ellipsoid_quad, "impostor_quad.vert", "ellipsoid.frag"},
+                         Build{&impl->capsule_quad, "impostor_quad.vert", "capsule.frag"},
                          Build{&impl->background, "background.vert", "background.frag"},
                          Build{&impl->floor, "floor.vert", "floor.frag"},
                          Build{&impl->floor_shadow, "floor_shadow.vert", "floor_shadow.frag"},
@@ -742,10 +743,10 @@ void Renderer::draw(const Scene& scene, unsigned target_framebuffer) {
       GL_CHECK(glEnable(GL_CULL_FACE));
       GL_CHECK(glCullFace(GL_BACK));
       if (shapes) r.shapes->collect(scene, /*lit=*/true, skinned ? scene.skin : nullptr);
-      const Program* lit_programs[5] = {skinned ? &r.skin : nullptr, shapes ? &r.mesh : nullptr,
-                                        shapes ? &r.ellipsoid_quad : nullptr,
-                                        shapes ? &r.ellipsoid : nullptr,
-                                        shapes ? &r.capsule : nullptr};
+      const Program* lit_programs[6] = {
+          skinned ? &r.skin : nullptr,          shapes ? &r.mesh : nullptr,
+          shapes ? &r.ellipsoid_quad : nullptr, shapes ? &r.ellipsoid : nullptr,
+          shapes ? &r.capsule_quad : nullptr,   shapes ? &r.capsule : nullptr};
       for (const Program* me : lit_programs) {
         if (!me) continue;
         GL_CHECK(glUseProgram(me->id()));
@@ -773,7 +774,7 @@ void Renderer::draw(const Scene& scene, unsigned target_framebuffer) {
             GL_CHECK(glEnable(GL_SAMPLE_ALPHA_TO_ONE));
           }
           using Draw = ShapeBatch::RayCastDraw;
-          if (me == &r.ellipsoid_quad) {
+          if (me == &r.ellipsoid_quad || me == &r.capsule_quad) {
             const double t = std::tan(0.5 * cam.fov_y);
             const Vec3 ray_right = cam.right() * (t * scene.viewport.aspect());
             const Vec3 ray_up = cam.up() * t;
@@ -784,7 +785,8 @@ void Renderer::draw(const Scene& scene, unsigned target_framebuffer) {
                                  float(ray_up.z)));
             GL_CHECK(glUniform2f(me->uniform("u_viewport"), float(w), float(h)));
             GL_CHECK(glDisable(GL_CULL_FACE));
-            r.shapes->draw_ray_cast(Draw::kEllipsoidQuads);
+            r.shapes->draw_ray_cast(me == &r.capsule_quad ? Draw::kCapsuleQuads
+                                                          : Draw::kEllipsoidQuads);
             GL_CHECK(glEnable(GL_CULL_FACE));
           } else {
             r.shapes->draw_ray_cast(me == &r.capsule ? Draw::kCapsuleBoxes : Draw::kEllipsoidBoxes);

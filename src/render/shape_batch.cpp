@@ -109,12 +109,12 @@ void ShapeBatch::collect(const Scene& scene, bool lit, const SkinMesh* skin) {
                   shape.type == ShapeType::kCapsule)) {
         const bool capsule = shape.type == ShapeType::kCapsule;
         // a rectangle needs the whole shape in front of the eye (with room to spare)
-        const double reach = std::max({h.x, h.y, h.z});
+        const double reach = capsule ? h.z + h.x : std::max({h.x, h.y, h.z});
         const double depth = dot(placed.translation - cam.eye(), cam.forward());
-        const RayCastDraw draw = capsule ? RayCastDraw::kCapsuleBoxes
-                                 : depth - reach > kQuadNearClips * cam.near_clip()
-                                     ? RayCastDraw::kEllipsoidQuads
-                                     : RayCastDraw::kEllipsoidBoxes;
+        const bool quad = depth - reach > kQuadNearClips * cam.near_clip();
+        const RayCastDraw draw =
+            capsule ? (quad ? RayCastDraw::kCapsuleQuads : RayCastDraw::kCapsuleBoxes)
+                    : (quad ? RayCastDraw::kEllipsoidQuads : RayCastDraw::kEllipsoidBoxes);
         add_ray_cast(world_from_shape, capsule ? Vec3(h.x, h.x, h.z) : h, capsule, color, draw);
         continue;
       }
@@ -149,17 +149,18 @@ void ShapeBatch::collect(const Scene& scene, bool lit, const SkinMesh* skin) {
       }
     }
   }
-  // the ellipsoids drawn as rectangles first, then those drawn as boxes, then the capsules
+  // the ray-cast shapes in the order of RayCastDraw (each kind keeps its order)
+  ray_cast_starts_.fill(0);
+  for (unsigned char d : ray_cast_draw_) ++ray_cast_starts_[d + 1u];
+  for (std::size_t k = 1; k < ray_cast_starts_.size(); ++k)
+    ray_cast_starts_[k] += ray_cast_starts_[k - 1];
   {
-    std::array<std::size_t, 3> counts{};
-    for (unsigned char d : ray_cast_draw_) ++counts[d];
-    std::array<std::size_t, 3> at{0, counts[0], counts[0] + counts[1]};
+    std::array<std::size_t, 4> at{};
+    std::copy_n(ray_cast_starts_.begin(), at.size(), at.begin());
     sorted_.resize(ray_cast_.size());
     for (std::size_t k = 0; k < ray_cast_.size(); ++k)
       sorted_[at[ray_cast_draw_[k]]++] = ray_cast_[k];
     ray_cast_.swap(sorted_);
-    quads_ = counts[0];
-    ellipsoids_ = counts[0] + counts[1];
   }
   // one buffer, the instances of each mesh together
   packed_.clear();
@@ -186,11 +187,10 @@ void ShapeBatch::collect(const Scene& scene, bool lit, const SkinMesh* skin) {
 }
 
 void ShapeBatch::draw_ray_cast(RayCastDraw which) const {
-  const std::size_t starts[4] = {0, quads_, ellipsoids_, ray_cast_.size()};
   const auto k = static_cast<std::size_t>(which);
-  const std::size_t first = starts[k], count = starts[k + 1] - starts[k];
+  const std::size_t first = ray_cast_starts_[k], count = ray_cast_starts_[k + 1] - first;
   if (count == 0) return;
-  if (which == RayCastDraw::kEllipsoidQuads) {
+  if (which == RayCastDraw::kEllipsoidQuads || which == RayCastDraw::kCapsuleQuads) {
     GL_CHECK(glBindVertexArray(splat_vao_));
     point_ray_cast_attributes(first, 1);
     GL_CHECK(glDrawArraysInstanced(GL_TRIANGLES, 0, 6, static_cast<GLsizei>(count)));

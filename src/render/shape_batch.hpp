@@ -48,10 +48,12 @@ class ShapeBatch {
   // the repetition).
   void draw(int repeat) const;
   // The lit ray-cast shapes, by how they are drawn.
+  // Shapes wholly in front of the eye are drawn in a screen rectangle, the others in a box.
   enum class RayCastDraw {
-    kEllipsoidQuads,  // spheres and ellipsoids wholly in front of the eye: a screen rectangle
-    kEllipsoidBoxes,  // the other spheres and ellipsoids: a box
-    kCapsuleBoxes,    // capsules: a box
+    kEllipsoidQuads,  // spheres and ellipsoids
+    kEllipsoidBoxes,
+    kCapsuleQuads,
+    kCapsuleBoxes,
   };
   // Draws the collected ray-cast shapes of one kind with the bound program (the boxes:
   // shaders/impostor.vert's attributes; the rectangles: shaders/impostor_quad.vert's).
@@ -60,8 +62,8 @@ class ShapeBatch {
   // attributes), each `repeat` times in a row.
   void draw_splats(int repeat) const;
 
-  // A sphere or ellipsoid is drawn as a screen rectangle when its nearest point is at least this
-  // many near-clip distances in front of the eye (else as a box).
+  // A ray-cast shape is drawn in a screen rectangle when its nearest point is at least this many
+  // near-clip distances in front of the eye (else in a box).
   static constexpr double kQuadNearClips = 2.0;
   // The level (index into kLevelSlices) for a curved shape of `radius_pixels` on screen.
   static int level_for(double radius_pixels);
@@ -98,12 +100,11 @@ class ShapeBatch {
   std::array<std::vector<Instance>, kKinds * kLevelSlices.size() + 1> by_mesh_;
   std::vector<Instance> packed_;
   std::vector<Group> groups_;
-  // lit: the ellipsoids drawn as rectangles, those drawn as boxes, then the capsules; shadows: the
-  // spheres and capsules
+  // lit: in the order of RayCastDraw; shadows: the spheres and capsules
   std::vector<RayCast> ray_cast_;
-  std::vector<unsigned char> ray_cast_draw_;  // each one's RayCastDraw, while collecting
-  std::vector<RayCast> sorted_;               // ray_cast_ sorted by it (swapped in)
-  std::size_t quads_ = 0, ellipsoids_ = 0;    // where the boxed ellipsoids and capsules start
+  std::vector<unsigned char> ray_cast_draw_;      // each one's RayCastDraw, while collecting
+  std::vector<RayCast> sorted_;                   // ray_cast_ sorted by it (swapped in)
+  std::array<std::size_t, 5> ray_cast_starts_{};  // where each RayCastDraw starts, and the end
   GLuint buffer_ = 0, ray_cast_buffer_ = 0;
   GLuint splat_vao_ = 0;  // no vertex attributes: a splat's corners come from gl_VertexID
 };
