@@ -104,9 +104,14 @@ class DlsSolver {
   void size_workspace(int rows, int dof);
   // dtheta for the damped system of the m x n Jacobian `jac` (row-major), weights w and 1 / w
   // (unit: all weights 1), right-hand side dp_; false if singular or not finite.
-  // With `pull` (n entries, nullable) the null-space pull of that vector is added.
+  // With `pull` (n entries, nullable) the null-space pull of that vector is added. `gram`
+  // (nullable, only for m = 3 <= n) holds J W^-1 J^T's six distinct entries if already known.
   bool solve_dense(const double* jac, int m, int n, const double* w, const double* inv_w, bool unit,
-                   double damping, const double* pull, double* dtheta);
+                   double damping, const double* pull, const double* gram, double* dtheta);
+  // solve_dense for m = 3 <= n (one pin or one orientation pin: the window's drag), written out;
+  // jw = J W^-1 (jac itself for unit weights).
+  bool solve_three_rows(const double* jac, const double* jw, int n, double damping,
+                        const double* pull, const double* gram, double* dtheta);
   using Clock = std::chrono::steady_clock;
   // One run of the step loop (no restarts), at most max_iterations steps; with a deadline it also
   // stops when out of time or stalled (see dls.cpp).
@@ -137,6 +142,7 @@ class DlsSolver {
   bool jd_valid_ = false;  // jd_ holds J dtheta (the under-determined solve gives it exactly)
   std::vector<double> compact_, compact_w_, compact_inv_w_, compact_dtheta_, compact_pull_;
   std::vector<double> gram_, null_rhs_, pull_;
+  double pin_gram_[6] = {};                // one pin, unit weights: J J^T from the Jacobian pass
   std::uint32_t rng_state_ = 0x9E3779B9u;  // restarts' random seeds: deterministic per solver
   std::vector<int> pivots_, free_;
   std::vector<char> locked_;

@@ -24,6 +24,10 @@ namespace marionette {
 void point_jacobian(const Skeleton& skeleton, const Pose& pose, int link, const Vec3& p_body,
                     double* out);
 Matrix point_jacobian(const Skeleton& skeleton, const Pose& pose, int link, const Vec3& p_body);
+// The same, and writes the six distinct entries g00 g01 g02 g11 g12 g22 of J J^T into gram (the
+// IK step's one-pin system, summed while the columns are made).
+void point_jacobian(const Skeleton& skeleton, const Pose& pose, int link, const Vec3& p_body,
+                    double* out, double* gram);
 
 // Writes the 3 x N angular Jacobian of `link` (d omega / dq, world frame) into out: column k is
 // a_k for a rotational DOF of an ancestor joint, 0 for translational and unrelated DOF.

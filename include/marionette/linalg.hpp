@@ -7,6 +7,8 @@
 // to be used. Solves never divide by a pivot that failed this test.
 #pragma once
 
+#include <algorithm>
+#include <cmath>
 #include <cstddef>
 #include <vector>
 
@@ -59,6 +61,36 @@ void lu_solve(const double* lu, int n, const int* pivots, double* b);
 // written out for the IK step's one-pin case; `a` is overwritten. Same singularity test and result
 // as lu_factor + lu_solve (up to rounding); false if singular.
 bool lu_solve_3x3(double* a, double* b);
+
+// Solves the symmetric 3 x 3 system A x = b in place (b becomes x) by LDL^T without pivoting, for
+// the IK step's damped one-pin system (positive definite); `a` holds the six distinct entries
+// a00 a01 a02 a11 a12 a22. False if a pivot d_k is at or below kSingularPivotRelative times the
+// largest absolute entry (numerically singular, indefinite, or not finite); b is then unchanged.
+inline bool ldlt_solve_3x3(const double* a, double* b) {
+  double scale = 0.0;
+  for (int i = 0; i < 6; ++i) scale = std::max(scale, std::abs(a[i]));
+  // a NaN or infinity anywhere makes some pivot test below fail
+  const double threshold = kSingularPivotRelative * scale;
+  // A = L D L^T, L unit lower with l10, l20, l21
+  const double d0 = a[0];
+  if (!(d0 > threshold)) return false;
+  const double inv0 = 1.0 / d0;
+  const double l10 = a[1] * inv0, l20 = a[2] * inv0;
+  const double d1 = a[3] - l10 * a[1];
+  if (!(d1 > threshold)) return false;
+  const double inv1 = 1.0 / d1;
+  const double l21 = (a[4] - l20 * a[1]) * inv1;
+  const double d2 = a[5] - l20 * a[2] - l21 * l21 * d1;
+  if (!(d2 > threshold)) return false;
+  // L z = b, then x = L^-T D^-1 z
+  const double z0 = b[0], z1 = b[1] - l10 * z0, z2 = b[2] - l20 * z0 - l21 * z1;
+  const double x2 = z2 / d2;
+  const double x1 = z1 * inv1 - l21 * x2;
+  b[0] = z0 * inv0 - l10 * x1 - l20 * x2;
+  b[1] = x1;
+  b[2] = x2;
+  return true;
+}
 
 // Convenience wrappers on Matrix; `x` is resized. Returns false if `a` is singular.
 struct LuFactor {

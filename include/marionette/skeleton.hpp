@@ -115,6 +115,11 @@ class Skeleton {
   // For a revolute or prismatic joint whose axis is +-x, +-y or +-z: +-(1 + index of the axis);
   // 0 for any other axis. Forward kinematics takes a cheaper path for aligned axes.
   int aligned_axis(int i) const { return aligned_axis_[i]; }
+  // the per-joint arrays behind the accessors above, for hot loops (forward kinematics)
+  std::span<const JointType> joint_types() const { return type_; }
+  std::span<const Vec3> offsets_in_parent() const { return offset_; }
+  std::span<const int> dof_offsets() const { return dof_offset_; }  // joint_count() + 1 entries
+  std::span<const signed char> aligned_axes() const { return aligned_axis_; }
 
   // per DOF
   int dof_joint(int k) const { return dof_joint_[k]; }

@@ -54,6 +54,29 @@ inline double dot(const double* a, const double* b, int n) {
   return (s0 + s1) + (s2 + s3);
 }
 
+// whether all n entries are finite: a NaN or infinity anywhere makes their sum non-finite (four
+// partial sums, as in dot)
+inline bool is_finite(const double* a, int n) {
+  double s0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0;
+  int k = 0;
+  for (; k + 4 <= n; k += 4) {
+    s0 += a[k];
+    s1 += a[k + 1];
+    s2 += a[k + 2];
+    s3 += a[k + 3];
+  }
+  for (; k < n; ++k) s0 += a[k];
+  return std::isfinite((s0 + s1) + (s2 + s3));
+}
+
+// whether any constraint weighs other than 1 (only then are there row weights to apply)
+inline bool has_weights(const Constraints& c) {
+  bool weighted = c.com.enabled && c.com.weight != 1.0;
+  for (const Pin& pin : c.pins) weighted = weighted || pin.weight != 1.0;
+  for (const OrientationPin& o : c.orientations) weighted = weighted || o.weight != 1.0;
+  return weighted;
+}
+
 }  // namespace
 
 DlsSolver::DlsSolver(const Skeleton& skeleton) : skeleton_(skeleton) {
@@ -114,8 +137,56 @@ double DlsSolver::residual(const Pose& pose) {
   return constraint_errors(skeleton_, pose, constraints_, error_.data());
 }
 
+bool DlsSolver::solve_three_rows(const double* jac, const double* jw, int n, double damping,
+                                 const double* pull, const double* gram, double* dtheta) {
+  const double *j0 = jac, *j1 = jac + n, *j2 = jac + 2 * n;
+  const double *w0 = jw, *w1 = jw + n, *w2 = jw + 2 * n;
+  double g00 = 0, g01 = 0, g02 = 0, g11 = 0, g12 = 0, g22 = 0;
+  if (gram) {
+    g00 = gram[0], g01 = gram[1], g02 = gram[2], g11 = gram[3], g12 = gram[4], g22 = gram[5];
+  } else {
+    // G = J W^-1 J^T: its six distinct entries in one pass over the columns
+    for (int k = 0; k < n; ++k) {
+      g00 += w0[k] * j0[k];
+      g01 += w0[k] * j1[k];
+      g02 += w0[k] * j2[k];
+      g11 += w1[k] * j1[k];
+      g12 += w1[k] * j2[k];
+      g22 += w2[k] * j2[k];
+    }
+  }
+  // y = (G + d I)^-1 dp; then J dtheta = G y = dp - d y, the step's predicted motion, for free
+  const double a[6] = {g00 + damping, g01, g02, g11 + damping, g12, g22 + damping};
+  double y[3] = {dp_[0], dp_[1], dp_[2]};
+  if (!ldlt_solve_3x3(a, y)) return false;
+  for (int r = 0; r < 3; ++r) jd_[r] = dp_[r] - damping * y[r];
+  jd_valid_ = true;
+
+  if (!pull) {
+    // dtheta = W^-1 J^T y
+    for (int c = 0; c < n; ++c) dtheta[c] = w0[c] * y[0] + w1[c] * y[1] + w2[c] * y[2];
+    return is_finite(dtheta, n);
+  }
+  // null-space pull: dtheta = W^-1 J^T (y - u) + z, u = (G + e I)^-1 J z
+  double u[3] = {0.0, 0.0, 0.0};
+  for (int c = 0; c < n; ++c) {
+    u[0] += j0[c] * pull[c];
+    u[1] += j1[c] * pull[c];
+    u[2] += j2[c] * pull[c];
+  }
+  const double e = kNullSpaceRegularization * std::max({g00, g11, g22});
+  const double ge[6] = {g00 + e, g01, g02, g11 + e, g12, g22 + e};
+  if (!ldlt_solve_3x3(ge, u)) return false;
+  // J dtheta_null = J z - G u = e u
+  for (int r = 0; r < 3; ++r) jd_[r] += e * u[r];
+  const double v0 = y[0] - u[0], v1 = y[1] - u[1], v2 = y[2] - u[2];
+  for (int c = 0; c < n; ++c) dtheta[c] = w0[c] * v0 + w1[c] * v1 + w2[c] * v2 + pull[c];
+  return is_finite(dtheta, n);
+}
+
 bool DlsSolver::solve_dense(const double* jac, int m, int n, const double* w, const double* inv_w,
-                            bool unit, double damping, const double* pull, double* dtheta) {
+                            bool unit, double damping, const double* pull, const double* gram,
+                            double* dtheta) {
   double* a = system_.data();
   double* x = rhs_.data();
   if (m <= n) {
@@ -126,46 +197,20 @@ bool DlsSolver::solve_dense(const double* jac, int m, int n, const double* w, co
         for (int k = 0; k < n; ++k) scaled_[r * n + k] = jac[r * n + k] * inv_w[k];
       jw = scaled_.data();
     }
-    if (m == 3) {
-      // one pin: the six distinct entries in one pass over the columns
-      double a00 = 0, a01 = 0, a02 = 0, a11 = 0, a12 = 0, a22 = 0;
-      const double *j0 = jac, *j1 = jac + n, *j2 = jac + 2 * n;
-      const double *w0 = jw, *w1 = jw + n, *w2 = jw + 2 * n;
-      for (int k = 0; k < n; ++k) {
-        a00 += w0[k] * j0[k];
-        a01 += w0[k] * j1[k];
-        a02 += w0[k] * j2[k];
-        a11 += w1[k] * j1[k];
-        a12 += w1[k] * j2[k];
-        a22 += w2[k] * j2[k];
-      }
-      a[0] = a00, a[1] = a01, a[2] = a02;
-      a[3] = a01, a[4] = a11, a[5] = a12;
-      a[6] = a02, a[7] = a12, a[8] = a22;
-    } else {
-      for (int r = 0; r < m; ++r)
-        for (int c = r; c < m; ++c) a[r * m + c] = a[c * m + r] = dot(jw + r * n, jac + c * n, n);
-    }
+    if (m == 3) return solve_three_rows(jac, jw, n, damping, pull, gram, dtheta);
+    for (int r = 0; r < m; ++r)
+      for (int c = r; c < m; ++c) a[r * m + c] = a[c * m + r] = dot(jw + r * n, jac + c * n, n);
     if (pull) std::copy(a, a + m * m, gram_.begin());  // J W^-1 J^T, before damping
     for (int r = 0; r < m; ++r) a[r * m + r] += damping, x[r] = dp_[r];
-    if (m == 3) {
-      if (!lu_solve_3x3(a, x)) return false;
-    } else {
-      if (!lu_factor(a, m, pivots_.data())) return false;
-      lu_solve(a, m, pivots_.data(), x);
-    }
+    if (!lu_factor(a, m, pivots_.data())) return false;
+    lu_solve(a, m, pivots_.data(), x);
     // J dtheta = J W^-1 J^T y = (A - d I) y = dp - d y: the step's predicted motion, for free
     for (int r = 0; r < m; ++r) jd_[r] = dp_[r] - damping * x[r];
     jd_valid_ = true;
-    if (m == 3) {
-      for (int k = 0; k < n; ++k)
-        dtheta[k] = jw[k] * x[0] + jw[n + k] * x[1] + jw[2 * n + k] * x[2];
-    } else {
-      for (int k = 0; k < n; ++k) {
-        double s = 0.0;
-        for (int r = 0; r < m; ++r) s += jw[r * n + k] * x[r];
-        dtheta[k] = s;
-      }
+    for (int k = 0; k < n; ++k) {
+      double s = 0.0;
+      for (int r = 0; r < m; ++r) s += jw[r * n + k] * x[r];
+      dtheta[k] = s;
     }
     if (pull) {
       // null-space pull: dtheta += z - W^-1 J^T (J W^-1 J^T + e I)^-1 J z
@@ -208,10 +253,7 @@ bool DlsSolver::solve_dense(const double* jac, int m, int n, const double* w, co
     std::copy(x, x + n, dtheta);
     jd_valid_ = false;
   }
-  // a NaN or infinity anywhere makes the sum non-finite
-  double sum = 0.0;
-  for (int k = 0; k < n; ++k) sum += dtheta[k];
-  return std::isfinite(sum);
+  return is_finite(dtheta, n);
 }
 
 bool DlsSolver::solve_with_locking(const std::vector<double>& q, double damping) {
@@ -255,7 +297,8 @@ bool DlsSolver::solve_with_locking(const std::vector<double>& q, double damping)
     }
     const bool pull = settings_.rest_pull > 0.0;
     if (!solve_dense(compact_.data(), m, nf, compact_w_.data(), compact_inv_w_.data(), unit,
-                     damping, pull ? compact_pull_.data() : nullptr, compact_dtheta_.data()))
+                     damping, pull ? compact_pull_.data() : nullptr, nullptr,
+                     compact_dtheta_.data()))
       return false;
     for (int f = 0; f < nf; ++f) dtheta_[free_[f]] = compact_dtheta_[f];
   }
@@ -272,7 +315,8 @@ double DlsSolver::step(Pose& pose) {
   // errors (weighted by their constraints' weights from here on), and dp scaled down so that no
   // constraint asks for more than the per-step cap
   const double worst = constraint_errors(skeleton_, pose, constraints_, error_.data());
-  const bool weighted_rows = constraint_row_weights(constraints_, row_weight_.data());
+  const bool weighted_rows =
+      has_weights(constraints_) && constraint_row_weights(constraints_, row_weight_.data());
   if (weighted_rows)
     for (int r = 0; r < m; ++r) error_[r] *= row_weight_[r];
   const double error2 = squared_error(m);
@@ -281,10 +325,22 @@ double DlsSolver::step(Pose& pose) {
                          : kAutoTargetStepFraction * skeleton_.characteristic_length();
   const double dp_scale = worst > cap ? cap / worst : 1.0;
   for (int i = 0; i < m; ++i) dp_[i] = error_[i] * dp_scale;
-  constraint_jacobian(skeleton_, pose, constraints_, com_scratch_, jacobian_.data());
-  if (weighted_rows)
+  // the Jacobian; for one pin and unit joint weights its pass also sums the 3 x 3 J J^T
+  const double* gram = nullptr;
+  if (m == 3 && m <= n && unit_weights_ && constraints_.pins.size() == 1) {
+    const Pin& pin = constraints_.pins[0];
+    point_jacobian(skeleton_, pose, pin.link, pin.p_body, jacobian_.data(), pin_gram_);
+    gram = pin_gram_;
+  } else {
+    constraint_jacobian(skeleton_, pose, constraints_, com_scratch_, jacobian_.data());
+  }
+  if (weighted_rows) {
     for (int r = 0; r < m; ++r)
       for (int k = 0; k < n; ++k) jacobian_[static_cast<std::size_t>(r * n + k)] *= row_weight_[r];
+    // one pin: all three rows carry its weight w, and J J^T scales by w^2
+    if (gram)
+      for (double& g : pin_gram_) g *= row_weight_[0] * row_weight_[0];
+  }
 
   // the rest pull's wish, z = g (q_rest - q)
   const bool pull = settings_.rest_pull > 0.0;
@@ -295,8 +351,11 @@ double DlsSolver::step(Pose& pose) {
   const double damping = settings_.damping * damping_scale_;
   last_step_.free_dof = n;
   last_step_.under_determined = m <= n;
-  bool solved = solve_dense(jacobian_.data(), m, n, weights_.data(), inv_weights_.data(),
-                            unit_weights_, damping, pull ? pull_.data() : nullptr, dtheta_.data());
+  bool solved = gram ? solve_three_rows(jacobian_.data(), jacobian_.data(), n, damping,
+                                        pull ? pull_.data() : nullptr, gram, dtheta_.data())
+                     : solve_dense(jacobian_.data(), m, n, weights_.data(), inv_weights_.data(),
+                                   unit_weights_, damping, pull ? pull_.data() : nullptr, nullptr,
+                                   dtheta_.data());
   if (solved && settings_.respect_limits) {
     bool crosses = false;
     for (int k : skeleton_.limited_dofs()) {
@@ -319,11 +378,12 @@ double DlsSolver::step(Pose& pose) {
   for (int k = 0; k < n; ++k) biggest = std::max(biggest, std::abs(dtheta_[k]));
   const double shrink =
       biggest > settings_.max_joint_step ? settings_.max_joint_step / biggest : 1.0;
+  if (!jd_valid_)
+    for (int r = 0; r < m; ++r)
+      jd_[r] = dot(jacobian_.data() + static_cast<std::size_t>(r) * n, dtheta_.data(), n);
   double predicted = 0.0;  // |e|^2 - |e - J dtheta|^2
   for (int r = 0; r < m; ++r) {
-    const double jd = shrink * (jd_valid_ ? jd_[r]
-                                          : dot(jacobian_.data() + static_cast<std::size_t>(r) * n,
-                                                dtheta_.data(), n));
+    const double jd = shrink * jd_[r];
     predicted += jd * (2.0 * error_[r] - jd);
   }
 
@@ -333,8 +393,9 @@ double DlsSolver::step(Pose& pose) {
     q_before_[k] = q[k];
     q[k] += shrink * dtheta_[k];
   }
-  if (settings_.respect_limits) clamp_to_limits(skeleton_, pose.q);
-  recentre_rotations(skeleton_, pose.q);
+  if (settings_.respect_limits && !skeleton_.limited_dofs().empty())
+    clamp_to_limits(skeleton_, pose.q);
+  if (!skeleton_.rotation_vector_joints().empty()) recentre_rotations(skeleton_, pose.q);
   forward_kinematics(skeleton_, pose);
   const double reached = constraint_errors(skeleton_, pose, constraints_, error_.data());
   if (weighted_rows)

@@ -24,14 +24,17 @@ Pose::Pose(const Skeleton& skeleton)
 
 namespace {
 
-// world.rotation = parent * rotate(e_kAxis, angle), written out: one column stays, two change, 12
-// multiplications instead of a 3x3 product. The plane turned is (e_a, e_b): e_a -> c e_a + s e_b.
-template <int kAxis>
-inline void rotate_aligned(const Mat3& parent, double s, double c, Mat3& out) {
+// world.rotation = parent * rotate(kSign e_kAxis, angle), written out: one column stays, two
+// change, 12 multiplications instead of a 3x3 product; the world axis is the column that stays
+// (times the sign). The plane turned is (e_a, e_b): e_a -> c e_a + s e_b.
+template <int kAxis, int kSign>
+inline void rotate_aligned(const Mat3& parent, double s, double c, Mat3& out, Vec3& axis_world) {
   constexpr int a = (kAxis + 1) % 3, b = (kAxis + 2) % 3;
+  if constexpr (kSign < 0) s = -s;  // a negative axis turns the other way
   out[kAxis] = parent[kAxis];
   out[a] = c * parent[a] + s * parent[b];
   out[b] = c * parent[b] - s * parent[a];
+  axis_world = kSign < 0 ? -parent[kAxis] : parent[kAxis];
 }
 
 // rotate(u, angle) = c I + s [u]x + (1 - c) u u^T for a unit axis u, column-major
@@ -52,35 +55,50 @@ void forward_kinematics(const Skeleton& skeleton, Pose& pose) {
   const double* q = pose.q.data();
   Rigid* world_from_body = pose.world_from_body.data();
   Vec3* axis_world = pose.dof_axis_world.data();
+  // the skeleton's arrays as raw pointers, so the loop below reloads nothing after its stores
+  const int* parents = skeleton.parents().data();
+  const JointType* types = skeleton.joint_types().data();
+  const Vec3* offsets = skeleton.offsets_in_parent().data();
+  const int* dof_offsets = skeleton.dof_offsets().data();
+  const signed char* aligned = skeleton.aligned_axes().data();
   const Rigid identity;
 
   for (int i = 0; i < n; ++i) {
-    const int p = skeleton.parent(i);
-    const Rigid& parent = p < 0 ? identity : world_from_body[p];
-    const int k = skeleton.dof_offset(i);
+    // joint 0 is the root, the only joint without a parent
+    const Rigid& parent = i == 0 ? identity : world_from_body[parents[i]];
     Rigid& world = world_from_body[i];
+    const int k = dof_offsets[i];
     // joint origin in the world, and its rotation before the joint's own motion
-    world.translation = parent.apply(skeleton.offset_in_parent(i));
-    switch (skeleton.joint_type(i)) {
+    world.translation = parent.apply(offsets[i]);
+    switch (types[i]) {
       case JointType::kRevolute: {
         double s, c;
         sin_cos(q[k], s, c);
-        const int aligned = skeleton.aligned_axis(i);
-        if (aligned == 0) {
-          world.rotation = parent.rotation * rotation_matrix(skeleton.axis(i), s, c);
-          axis_world[k] = parent.rotation * skeleton.axis(i);
-          break;
+        // axis +-e_a (aligned_axis +-(a + 1)) takes the written-out path
+        switch (aligned[i]) {
+          case 1:
+            rotate_aligned<0, 1>(parent.rotation, s, c, world.rotation, axis_world[k]);
+            break;
+          case 2:
+            rotate_aligned<1, 1>(parent.rotation, s, c, world.rotation, axis_world[k]);
+            break;
+          case 3:
+            rotate_aligned<2, 1>(parent.rotation, s, c, world.rotation, axis_world[k]);
+            break;
+          case -1:
+            rotate_aligned<0, -1>(parent.rotation, s, c, world.rotation, axis_world[k]);
+            break;
+          case -2:
+            rotate_aligned<1, -1>(parent.rotation, s, c, world.rotation, axis_world[k]);
+            break;
+          case -3:
+            rotate_aligned<2, -1>(parent.rotation, s, c, world.rotation, axis_world[k]);
+            break;
+          default:
+            world.rotation = parent.rotation * rotation_matrix(skeleton.axis(i), s, c);
+            axis_world[k] = parent.rotation * skeleton.axis(i);
+            break;
         }
-        // axis +-e_a: a negative one turns the other way; its world axis is +-column a
-        const int a = aligned > 0 ? aligned - 1 : -aligned - 1;
-        if (aligned < 0) s = -s;
-        if (a == 0)
-          rotate_aligned<0>(parent.rotation, s, c, world.rotation);
-        else if (a == 1)
-          rotate_aligned<1>(parent.rotation, s, c, world.rotation);
-        else
-          rotate_aligned<2>(parent.rotation, s, c, world.rotation);
-        axis_world[k] = aligned > 0 ? parent.rotation[a] : -parent.rotation[a];
         break;
       }
       case JointType::kPrismatic: {
@@ -98,7 +116,7 @@ void forward_kinematics(const Skeleton& skeleton, Pose& pose) {
         }
         [[fallthrough]];
       case JointType::kSpherical: {
-        const int kr = skeleton.joint_type(i) == JointType::kFree ? k + 3 : k;
+        const int kr = types[i] == JointType::kFree ? k + 3 : k;
         const Vec3 r(q[kr], q[kr + 1], q[kr + 2]);
         const Mat3 axes = parent.rotation * so3_left_jacobian(r);
         for (int a = 0; a < 3; ++a) axis_world[kr + a] = axes[a];

@@ -5,8 +5,13 @@
 
 namespace marionette {
 
-void point_jacobian(const Skeleton& skeleton, const Pose& pose, int link, const Vec3& p_body,
-                    double* out) {
+namespace {
+
+// point_jacobian, and with kGram the six distinct entries of J J^T summed column by column as the
+// columns are made (they are in registers then; a second pass would reload all of J)
+template <bool kGram>
+void point_jacobian_impl(const Skeleton& skeleton, const Pose& pose, int link, const Vec3& p_body,
+                         double* out, double* gram) {
   const int n = skeleton.dof_count();
   std::fill(out, out + 3 * n, 0.0);
   // raw arrays, so the loop below reloads nothing after its stores
@@ -16,6 +21,7 @@ void point_jacobian(const Skeleton& skeleton, const Pose& pose, int link, const 
   double* row_x = out;
   double* row_y = out + n;
   double* row_z = out + 2 * n;
+  double g00 = 0.0, g01 = 0.0, g02 = 0.0, g11 = 0.0, g12 = 0.0, g22 = 0.0;
   const Vec3 p = world[link].apply(p_body);
   // walk the ancestors of the link, tip to root
   for (int j = link; j >= 0; j = parent[j]) {
@@ -26,8 +32,28 @@ void point_jacobian(const Skeleton& skeleton, const Pose& pose, int link, const 
       row_x[k] = col.x;
       row_y[k] = col.y;
       row_z[k] = col.z;
+      if constexpr (kGram) {
+        g00 += col.x * col.x, g01 += col.x * col.y, g02 += col.x * col.z;
+        g11 += col.y * col.y, g12 += col.y * col.z, g22 += col.z * col.z;
+      }
     }
   }
+  if constexpr (kGram) {
+    gram[0] = g00, gram[1] = g01, gram[2] = g02;
+    gram[3] = g11, gram[4] = g12, gram[5] = g22;
+  }
+}
+
+}  // namespace
+
+void point_jacobian(const Skeleton& skeleton, const Pose& pose, int link, const Vec3& p_body,
+                    double* out) {
+  point_jacobian_impl<false>(skeleton, pose, link, p_body, out, nullptr);
+}
+
+void point_jacobian(const Skeleton& skeleton, const Pose& pose, int link, const Vec3& p_body,
+                    double* out, double* gram) {
+  point_jacobian_impl<true>(skeleton, pose, link, p_body, out, gram);
 }
 
 void angular_jacobian(const Skeleton& skeleton, const Pose& pose, int link, double* out) {

@@ -74,6 +74,18 @@ void check_skeleton(const Skeleton& s, unsigned seed, const std::string& name) {
       expect_matrix_near(point_jacobian(s, pose, link, p), numeric_point_jacobian(s, q, link, p),
                          name + " pose " + std::to_string(trial) + " link " + s.link(link).name);
     }
+    // the overload that also sums J J^T: the same J, and J J^T to rounding
+    const int tip = s.link_count() - 1;
+    const Vec3 p = test::random_body_point(s, tip, rng);
+    const Matrix j = point_jacobian(s, pose, tip, p);
+    Matrix j_too(3, s.dof_count());
+    double gram[6];
+    point_jacobian(s, pose, tip, p, j_too.data(), gram);
+    const Matrix jjt = j * j.transposed();
+    const double expected[6] = {jjt(0, 0), jjt(0, 1), jjt(0, 2), jjt(1, 1), jjt(1, 2), jjt(2, 2)};
+    for (int i = 0; i < 3 * s.dof_count(); ++i) ASSERT_EQ(j_too.data()[i], j.data()[i]) << name;
+    for (int i = 0; i < 6; ++i)
+      ASSERT_NEAR(gram[i], expected[i], 1e-12 * (1 + jjt.max_abs())) << name;
     expect_matrix_near(com_jacobian(s, pose), numeric_com_jacobian(s, q),
                        name + " COM, pose " + std::to_string(trial));
   }

@@ -2,7 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <random>
 
 namespace marionette {
@@ -128,6 +130,55 @@ TEST(Lu, WrittenOutThreeByThreeMatchesTheGeneralOne) {
       EXPECT_NEAR(x[i], general[i], 1e-9 * (1 + std::abs(general[i]))) << trial;
     const std::vector<double> back = multiply(a, x);
     for (int i = 0; i < 3; ++i) EXPECT_NEAR(back[i], b[i], 1e-9) << trial;
+  }
+}
+
+TEST(Ldlt, SymmetricThreeByThreeMatchesLu) {
+  // damped normal systems J J^T + d I of random 3 x 7 Jacobians, some of them rank-deficient
+  std::mt19937 rng(17);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int trial = 0; trial < 2000; ++trial) {
+    Matrix j(3, 7);
+    for (int i = 0; i < 21; ++i) j(i / 7, i % 7) = u(rng);
+    if (trial % 5 == 0)
+      for (int c = 0; c < 7; ++c) j(2, c) = j(0, c) - j(1, c);  // rank 2
+    const double damping = trial % 3 == 0 ? 1e-9 : 1e-3;
+    Matrix a = j * j.transposed();
+    for (int i = 0; i < 3; ++i) a(i, i) += damping;
+    const double packed[6] = {a(0, 0), a(0, 1), a(0, 2), a(1, 1), a(1, 2), a(2, 2)};
+    const std::vector<double> b = {u(rng), u(rng), u(rng)};
+    std::vector<double> general;
+    ASSERT_TRUE(solve_linear(a, b, general)) << trial;
+    std::vector<double> x = b;
+    ASSERT_TRUE(ldlt_solve_3x3(packed, x.data())) << trial;
+    // residuals relative to |A| |x| (x is ~1 / d where J has no rank)
+    const std::vector<double> back = multiply(a, x);
+    const double size = a.max_abs() * std::max({std::abs(x[0]), std::abs(x[1]), std::abs(x[2])});
+    for (int i = 0; i < 3; ++i) {
+      EXPECT_NEAR(x[i], general[i], 1e-6 * (1 + std::abs(general[i]))) << trial;
+      EXPECT_NEAR(back[i], b[i], 1e-12 * (1 + size)) << trial;
+    }
+  }
+}
+
+TEST(Ldlt, KnownThreeByThree) {
+  // A = [4 2 2; 2 5 3; 2 3 6], b = A (1, 2, 3) = (14, 21, 26)
+  const double a[6] = {4, 2, 2, 5, 3, 6};
+  double b[3] = {14, 21, 26};
+  ASSERT_TRUE(ldlt_solve_3x3(a, b));
+  for (int i = 0; i < 3; ++i) EXPECT_NEAR(b[i], i + 1.0, kSolveTolerance);
+}
+
+TEST(Ldlt, SingularIndefiniteAndNonFiniteAreReported) {
+  const double singular[6] = {1, 1, 1, 1, 1, 1};  // (1 1 1)^T (1 1 1), rank 1
+  const double indefinite[6] = {1, 0, 0, -1, 0, 1};
+  const double zero[6] = {0, 0, 0, 0, 0, 0};
+  const double nan[6] = {1, 0, 0, 1, std::nan(""), 1};
+  const double inf[6] = {1, 0, 0, std::numeric_limits<double>::infinity(), 0, 1};
+  for (const double* a : {singular, indefinite, zero, nan, inf}) {
+    double b[3] = {1, 2, 3};
+    EXPECT_FALSE(ldlt_solve_3x3(a, b));
+    EXPECT_EQ(b[0], 1.0);  // unchanged
   }
 }
 
