@@ -122,6 +122,8 @@ class DlsSolver {
   // would; false if a re-solve fails.
   bool solve_with_locking(const std::vector<double>& q, double damping);
   double squared_error(int rows) const;
+  // constraint_errors into error_ (the largest error); one_pin: the constraints are one pin
+  double errors(const Pose& pose, bool one_pin);
   // the guard's answer to an undone step: damp harder next time
   void reject_step();
 

@@ -104,10 +104,27 @@ inline constexpr double kC1 = 4.16666666666666019037e-02, kC2 = -1.3888888888874
 inline constexpr double kTwoOverPi = 6.36619772367581382433e-01;
 inline constexpr double kPio2Hi = 1.57079632673412561417e+00, kPio2Mid = 6.07710050630396597660e-11,
                         kPio2Lo = 2.02226624871116645580e-21;
+// below this |x| (a little under pi/4, so that x 2/pi rounds to 0) sin_cos needs no reduction
+inline constexpr double kNoReduction = 0.785;
+
+// sin(r) and cos(r) for |r| <= pi/4
+inline void sin_cos_kernel(double r, double& sr, double& cr) {
+  const double z = r * r;
+  sr = r + r * z * (kS1 + z * (kS2 + z * (kS3 + z * (kS4 + z * (kS5 + z * kS6)))));
+  const double hz = 0.5 * z;
+  const double w = 1.0 - hz;
+  cr = w +
+       (((1.0 - w) - hz) + z * z * (kC1 + z * (kC2 + z * (kC3 + z * (kC4 + z * (kC5 + z * kC6))))));
+}
 
 }  // namespace detail
 
 inline void sin_cos(double x, double& s, double& c) {
+  // most joint angles: no reduction (n below would be 0 and r = x exactly)
+  if (std::abs(x) <= detail::kNoReduction) {
+    detail::sin_cos_kernel(x, s, c);
+    return;
+  }
   if (!(std::abs(x) <= kFastSinCosRange)) {
     s = std::sin(x);
     c = std::cos(x);
@@ -117,20 +134,8 @@ inline void sin_cos(double x, double& s, double& c) {
   // round to nearest by the 1.5 * 2^52 trick (exact for |x| <= kFastSinCosRange; no libm call)
   const double n = (x * detail::kTwoOverPi + 0x1.8p52) - 0x1.8p52;
   const double r = ((x - n * detail::kPio2Hi) - n * detail::kPio2Mid) - n * detail::kPio2Lo;
-  const double z = r * r;
-  const double sr =
-      r + r * z *
-              (detail::kS1 +
-               z * (detail::kS2 +
-                    z * (detail::kS3 + z * (detail::kS4 + z * (detail::kS5 + z * detail::kS6)))));
-  const double hz = 0.5 * z;
-  const double w = 1.0 - hz;
-  const double cr =
-      w + (((1.0 - w) - hz) +
-           z * z *
-               (detail::kC1 +
-                z * (detail::kC2 +
-                     z * (detail::kC3 + z * (detail::kC4 + z * (detail::kC5 + z * detail::kC6))))));
+  double sr, cr;
+  detail::sin_cos_kernel(r, sr, cr);
   // the quadrant picks the signs and swaps
   switch (static_cast<long>(n) & 3) {
     case 0:

@@ -115,11 +115,17 @@ class Skeleton {
   // For a revolute or prismatic joint whose axis is +-x, +-y or +-z: +-(1 + index of the axis);
   // 0 for any other axis. Forward kinematics takes a cheaper path for aligned axes.
   int aligned_axis(int i) const { return aligned_axis_[i]; }
+  // 0 if offset_in_parent(i) is zero, 1 + a if it lies along e_a, -1 otherwise (forward kinematics
+  // skips the rotation of a zero offset and takes one column for an aligned one)
+  int offset_axis(int i) const { return offset_axis_[i]; }
+  // whether the ancestors of joint i are the joints 0 .. i (a serial chain up to it)
+  bool serial_up_to(int i) const { return serial_up_to_[i] != 0; }
   // the per-joint arrays behind the accessors above, for hot loops (forward kinematics)
   std::span<const JointType> joint_types() const { return type_; }
   std::span<const Vec3> offsets_in_parent() const { return offset_; }
   std::span<const int> dof_offsets() const { return dof_offset_; }  // joint_count() + 1 entries
   std::span<const signed char> aligned_axes() const { return aligned_axis_; }
+  std::span<const signed char> offset_axes() const { return offset_axis_; }
 
   // per DOF
   int dof_joint(int k) const { return dof_joint_[k]; }
@@ -170,10 +176,10 @@ class Skeleton {
   std::vector<int> child_index_;
   std::vector<Vec3> center_, axis_, offset_;
   std::vector<int> dof_offset_;  // size joint_count + 1
-  std::vector<signed char> aligned_axis_;
+  std::vector<signed char> aligned_axis_, offset_axis_;
   std::vector<int> limited_dofs_, rotation_vector_joints_;
   std::vector<int> dof_joint_;
-  std::vector<char> dof_rotation_;
+  std::vector<char> dof_rotation_, serial_up_to_;
   std::vector<double> lower_, upper_, weight_;
   std::vector<Link> link_;
   std::vector<char> given_;  // bit 0: mass given, bit 1: com given

@@ -69,6 +69,15 @@ inline bool is_finite(const double* a, int n) {
   return std::isfinite((s0 + s1) + (s2 + s3));
 }
 
+// out = v0 r0 + v1 r1 + v2 r2 over n entries (W^-1 J^T v for three rows). out aliases no row:
+// restrict spares the run-time overlap checks GCC's vectorised loop would make (a good share of
+// its cost at n = 7).
+inline void combine_three_rows(const double* __restrict r0, const double* __restrict r1,
+                               const double* __restrict r2, double v0, double v1, double v2, int n,
+                               double* __restrict out) {
+  for (int k = 0; k < n; ++k) out[k] = r0[k] * v0 + r1[k] * v1 + r2[k] * v2;
+}
+
 // whether any constraint weighs other than 1 (only then are there row weights to apply)
 inline bool has_weights(const Constraints& c) {
   bool weighted = c.com.enabled && c.com.weight != 1.0;
@@ -132,6 +141,16 @@ double DlsSolver::squared_error(int rows) const {
   return dot(error_.data(), error_.data(), rows);
 }
 
+double DlsSolver::errors(const Pose& pose, bool one_pin) {
+  if (!one_pin) return constraint_errors(skeleton_, pose, constraints_, error_.data());
+  // constraint_errors written out for one pin: on a short chain the call and its loops over the
+  // three kinds of constraint cost as much as the error itself
+  const Pin& pin = constraints_.pins[0];
+  const Vec3 e = pin.target - point_world(pose, pin.link, pin.p_body);
+  error_[0] = e.x, error_[1] = e.y, error_[2] = e.z;
+  return std::sqrt(std::max(0.0, dot(e, e)));  // as constraint_errors: a NaN error counts as 0
+}
+
 double DlsSolver::residual(const Pose& pose) {
   error_.resize(static_cast<std::size_t>(constraints_.rows()));
   return constraint_errors(skeleton_, pose, constraints_, error_.data());
@@ -164,7 +183,7 @@ bool DlsSolver::solve_three_rows(const double* jac, const double* jw, int n, dou
 
   if (!pull) {
     // dtheta = W^-1 J^T y
-    for (int c = 0; c < n; ++c) dtheta[c] = w0[c] * y[0] + w1[c] * y[1] + w2[c] * y[2];
+    combine_three_rows(w0, w1, w2, y[0], y[1], y[2], n, dtheta);
     return is_finite(dtheta, n);
   }
   // null-space pull: dtheta = W^-1 J^T (y - u) + z, u = (G + e I)^-1 J z
@@ -313,8 +332,9 @@ double DlsSolver::step(Pose& pose) {
   if (m == 0 || n == 0) return 0.0;
 
   // errors (weighted by their constraints' weights from here on), and dp scaled down so that no
-  // constraint asks for more than the per-step cap
-  const double worst = constraint_errors(skeleton_, pose, constraints_, error_.data());
+  // constraint asks for more than the per-step cap (three rows and a pin: that pin alone)
+  const bool one_pin = m == 3 && constraints_.pins.size() == 1;
+  const double worst = errors(pose, one_pin);
   const bool weighted_rows =
       has_weights(constraints_) && constraint_row_weights(constraints_, row_weight_.data());
   if (weighted_rows)
@@ -327,7 +347,7 @@ double DlsSolver::step(Pose& pose) {
   for (int i = 0; i < m; ++i) dp_[i] = error_[i] * dp_scale;
   // the Jacobian; for one pin and unit joint weights its pass also sums the 3 x 3 J J^T
   const double* gram = nullptr;
-  if (m == 3 && m <= n && unit_weights_ && constraints_.pins.size() == 1) {
+  if (one_pin && m <= n && unit_weights_) {
     const Pin& pin = constraints_.pins[0];
     point_jacobian(skeleton_, pose, pin.link, pin.p_body, jacobian_.data(), pin_gram_);
     gram = pin_gram_;
@@ -397,7 +417,7 @@ double DlsSolver::step(Pose& pose) {
     clamp_to_limits(skeleton_, pose.q);
   if (!skeleton_.rotation_vector_joints().empty()) recentre_rotations(skeleton_, pose.q);
   forward_kinematics(skeleton_, pose);
-  const double reached = constraint_errors(skeleton_, pose, constraints_, error_.data());
+  const double reached = errors(pose, one_pin);
   if (weighted_rows)
     for (int r = 0; r < m; ++r) error_[r] *= row_weight_[r];
   const double actual = error2 - squared_error(m);

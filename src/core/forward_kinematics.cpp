@@ -61,15 +61,25 @@ void forward_kinematics(const Skeleton& skeleton, Pose& pose) {
   const Vec3* offsets = skeleton.offsets_in_parent().data();
   const int* dof_offsets = skeleton.dof_offsets().data();
   const signed char* aligned = skeleton.aligned_axes().data();
-  const Rigid identity;
+  const signed char* offset_axes = skeleton.offset_axes().data();
 
-  for (int i = 0; i < n; ++i) {
-    // joint 0 is the root, the only joint without a parent
-    const Rigid& parent = i == 0 ? identity : world_from_body[parents[i]];
+  // joint i placed after its parent's frame (inlined at both calls below: the root's, then the
+  // loop's, which so needs no test for the root)
+  const auto place = [&](int i, const Rigid& parent) __attribute__((always_inline)) {
     Rigid& world = world_from_body[i];
     const int k = dof_offsets[i];
-    // joint origin in the world, and its rotation before the joint's own motion
-    world.translation = parent.apply(offsets[i]);
+    // joint origin in the world, and its rotation before the joint's own motion; a zero offset
+    // (joints sharing a centre) or one along a body axis needs no full rotation of it
+    const int offset_axis = offset_axes[i];
+    if (offset_axis == 0) {
+      world.translation = parent.translation;
+    } else if (offset_axis > 0) {
+      // the one nonzero component is the sum of the three
+      const Vec3& o = offsets[i];
+      world.translation = parent.translation + (o.x + o.y + o.z) * parent.rotation[offset_axis - 1];
+    } else {
+      world.translation = parent.apply(offsets[i]);
+    }
     switch (types[i]) {
       case JointType::kRevolute: {
         double s, c;
@@ -127,7 +137,10 @@ void forward_kinematics(const Skeleton& skeleton, Pose& pose) {
         world.rotation = parent.rotation;
         break;
     }
-  }
+  };
+  // joint 0 is the root, the only joint without a parent
+  if (n > 0) place(0, Rigid());
+  for (int i = 1; i < n; ++i) place(i, world_from_body[parents[i]]);
 }
 
 bool clamp_to_limits(const Skeleton& skeleton, std::vector<double>& q) {

@@ -13,9 +13,9 @@ template <bool kGram>
 void point_jacobian_impl(const Skeleton& skeleton, const Pose& pose, int link, const Vec3& p_body,
                          double* out, double* gram) {
   const int n = skeleton.dof_count();
-  std::fill(out, out + 3 * n, 0.0);
   // raw arrays, so the loop below reloads nothing after its stores
   const int* parent = skeleton.parents().data();
+  const int* dof_offset = skeleton.dof_offsets().data();
   const Rigid* world = pose.world_from_body.data();
   const Vec3* axis = pose.dof_axis_world.data();
   double* row_x = out;
@@ -23,11 +23,21 @@ void point_jacobian_impl(const Skeleton& skeleton, const Pose& pose, int link, c
   double* row_z = out + 2 * n;
   double g00 = 0.0, g01 = 0.0, g02 = 0.0, g11 = 0.0, g12 = 0.0, g22 = 0.0;
   const Vec3 p = world[link].apply(p_body);
+  // the columns of DOF that do not move the link are zero: those after its own if its ancestors
+  // are the joints before it (a serial chain up to it: the walk below writes all the others)
+  if (skeleton.serial_up_to(link)) {
+    const int end = dof_offset[link + 1];
+    std::fill(row_x + end, row_x + n, 0.0);
+    std::fill(row_y + end, row_y + n, 0.0);
+    std::fill(row_z + end, row_z + n, 0.0);
+  } else {
+    std::fill(out, out + 3 * n, 0.0);
+  }
   // walk the ancestors of the link, tip to root
   for (int j = link; j >= 0; j = parent[j]) {
     const Vec3 lever = p - world[j].translation;
-    const int end = skeleton.dof_offset(j) + skeleton.dof_count(j);
-    for (int k = skeleton.dof_offset(j); k < end; ++k) {
+    const int end = dof_offset[j + 1];
+    for (int k = dof_offset[j]; k < end; ++k) {
       const Vec3 col = skeleton.dof_is_rotation(k) ? cross(axis[k], lever) : axis[k];
       row_x[k] = col.x;
       row_y[k] = col.y;

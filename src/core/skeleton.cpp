@@ -317,6 +317,13 @@ Result<Skeleton> Skeleton::create(std::string name, std::vector<JointDesc> joint
       if (std::abs(d.axis[a]) == 1.0 && d.axis[(a + 1) % 3] == 0.0 && d.axis[(a + 2) % 3] == 0.0)
         aligned = static_cast<signed char>((a + 1) * (d.axis[a] > 0 ? 1 : -1));
     s.aligned_axis_.push_back(aligned);
+    const Vec3& o = s.offset_.back();
+    signed char offset_axis = o == Vec3(0.0) ? 0 : -1;
+    for (int a = 0; a < 3; ++a)
+      if (o[a] != 0.0 && o[(a + 1) % 3] == 0.0 && o[(a + 2) % 3] == 0.0)
+        offset_axis = static_cast<signed char>(a + 1);
+    s.offset_axis_.push_back(offset_axis);
+    s.serial_up_to_.push_back(i == 0 || (d.parent == i - 1 && s.serial_up_to_.back()));
     if (d.type == JointType::kSpherical || d.type == JointType::kFree)
       s.rotation_vector_joints_.push_back(i);
     s.given_.push_back(static_cast<char>((d.mass_given ? 1 : 0) | (d.com_given ? 2 : 0)));

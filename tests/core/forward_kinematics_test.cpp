@@ -60,6 +60,38 @@ TEST(ForwardKinematics, SphericalMatchesExponentialMap) {
   expect_vec_near(pose.world_from_body[1].translation, expected);
 }
 
+TEST(ForwardKinematics, ZeroAlignedAndGeneralOffsets) {
+  // forward kinematics takes shortcuts for zero and axis-aligned offsets: each joint must still
+  // sit at its parent frame applied to its offset, at any angles (reduced or not by sin_cos)
+  const auto joint = [](const std::string& name, int parent, Vec3 center, Vec3 axis) {
+    JointDesc d;
+    d.name = name;
+    d.parent = parent;
+    d.center = center;
+    d.axis = axis;
+    return d;
+  };
+  const std::vector<JointDesc> j = {
+      joint("a", -1, {0, 0, 0.3}, {0, 0, 1}),     joint("b", 0, {0, 0, 0.3}, {0, 1, 0}),
+      joint("c", 1, {0, 0, 0.7}, {1, 0, 0}),      joint("d", 2, {0.2, 0.1, 0.9}, {0, 0, -1}),
+      joint("e", 3, {0.2, -0.3, 0.9}, {1, 1, 0}), joint("f", 1, {-0.4, 0, 0.3}, {0, -1, 0})};
+  const Skeleton s = std::move(Skeleton::create("offsets", j)).value();
+  Pose pose(s);
+  for (double angle : {0.0, 0.3, -0.78, 0.8, 2.0, -3.5, 40.0}) {
+    for (int k = 0; k < s.dof_count(); ++k) pose.q[k] = angle * (1.0 + 0.1 * k);
+    forward_kinematics(s, pose);
+    for (int i = 1; i < s.joint_count(); ++i) {
+      const Rigid& parent = pose.world_from_body[s.parent(i)];
+      expect_vec_near(pose.world_from_body[i].translation, parent.apply(s.offset_in_parent(i)),
+                      1e-15);
+      const Mat3 motion = rotation_about_axis(s.axis(i), pose.q[s.dof_offset(i)]);
+      const Mat3 expected = parent.rotation * motion;
+      for (int c = 0; c < 3; ++c)
+        expect_vec_near(pose.world_from_body[i].rotation[c], expected[c], 1e-15);
+    }
+  }
+}
+
 TEST(ForwardKinematics, ClampAndCentreOfMass) {
   const Model m = test::load_bundled("arm2.model");
   std::vector<double> q = {10.0, 10.0};

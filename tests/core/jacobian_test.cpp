@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <random>
 
@@ -79,6 +81,7 @@ void check_skeleton(const Skeleton& s, unsigned seed, const std::string& name) {
     const Vec3 p = test::random_body_point(s, tip, rng);
     const Matrix j = point_jacobian(s, pose, tip, p);
     Matrix j_too(3, s.dof_count());
+    std::fill(j_too.data(), j_too.data() + 3 * s.dof_count(), NAN);  // every entry is written
     double gram[6];
     point_jacobian(s, pose, tip, p, j_too.data(), gram);
     const Matrix jjt = j * j.transposed();
@@ -168,6 +171,27 @@ TEST(Jacobian, NonAncestorColumnsAreZero) {
   for (int k = 0; k < s.dof_count(); ++k) {
     if (s.is_ancestor(s.dof_joint(k), knee)) continue;
     for (int r = 0; r < 3; ++r) EXPECT_EQ(j(r, k), 0.0) << s.dof_name(k);
+  }
+}
+
+TEST(Jacobian, WritesEveryColumnOfAChainOrTree) {
+  // into a buffer of NaNs: the columns of DOF that do not move the link must be zeroed, both for
+  // a link partway along a serial chain (those after it) and in a tree (other branches)
+  const Skeleton chain = test::make_chain(JointType::kRevolute, 6);
+  const Skeleton tree = test::make_mixed_tree();
+  for (const Skeleton* s : {&chain, &tree}) {
+    Pose pose(*s);
+    const int n = s->dof_count();
+    for (int link = 0; link < s->link_count(); ++link) {
+      std::vector<double> out(static_cast<std::size_t>(3 * n), NAN);
+      point_jacobian(*s, pose, link, Vec3(0.1, 0.0, 0.0), out.data());
+      const Matrix j = point_jacobian(*s, pose, link, Vec3(0.1, 0.0, 0.0));
+      for (int i = 0; i < 3 * n; ++i) ASSERT_EQ(out[i], j.data()[i]) << s->name() << " " << link;
+      for (int k = 0; k < n; ++k) {
+        if (s->is_ancestor(s->dof_joint(k), link)) continue;
+        for (int r = 0; r < 3; ++r) EXPECT_EQ(out[r * n + k], 0.0) << s->dof_name(k);
+      }
+    }
   }
 }
 

@@ -39,6 +39,25 @@ TEST(Skeleton, TreeArraysAndDofLayout) {
   EXPECT_EQ(s.find_link("nope"), -1);
 }
 
+TEST(Skeleton, OffsetAxesAndSerialPrefix) {
+  // a at the origin; b 1 m up z; c at b's centre; d off every axis from b; e on a's -y axis
+  std::vector<JointDesc> j = {joint("a", -1), joint("b", 0), joint("c", 1), joint("d", 1),
+                              joint("e", 0)};
+  j[0].center = {0, 0, 0};
+  j[1].center = {0, 0, 1};
+  j[2].center = {0, 0, 1};
+  j[3].center = {0.5, 0, 2};
+  j[4].center = {0, -2, 0};
+  const Skeleton s = std::move(Skeleton::create("m", j)).value();
+  const int offset_axes[] = {0, 3, 0, -1, 2};
+  const bool serial[] = {true, true, true, false, false};
+  for (int i = 0; i < s.joint_count(); ++i) {
+    EXPECT_EQ(s.offset_axis(i), offset_axes[i]) << s.joint_name(i);
+    EXPECT_EQ(s.offset_axes()[i], offset_axes[i]) << s.joint_name(i);
+    EXPECT_EQ(s.serial_up_to(i), serial[i]) << s.joint_name(i);
+  }
+}
+
 TEST(Skeleton, MassFromGeometryAndDensity) {
   JointDesc d = joint("a", -1);
   Shape box;
