@@ -11,8 +11,9 @@ namespace marionette::app {
 
 class FrameSchedule {
  public:
-  // Frames a late frame may be behind the schedule and still be made up.
-  static constexpr double kCatchUpFrames = 4.0;
+  // Frames a late frame may be behind the schedule and still be made up (a quarter of a second
+  // at 60 fps: this machine's pauses last up to about that).
+  static constexpr double kCatchUpFrames = 15.0;
 
   // frames_per_second <= 0: no limit (wait() is always 0). first: when the first frame starts,
   // seconds.
