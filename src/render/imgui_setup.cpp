@@ -33,7 +33,28 @@ ImGuiContext* create_imgui_context() {
 }
 
 bool init_imgui_gl() {
-  return ImGui_ImplOpenGL3_Init("#version 330 core");
+  // the backend's shaders and the font atlas's texture now (it would make them on the first frame)
+  if (!ImGui_ImplOpenGL3_Init("#version 330 core")) return false;
+  if (!ImGui_ImplOpenGL3_CreateDeviceObjects()) {
+    ImGui_ImplOpenGL3_Shutdown();
+    return false;
+  }
+  // nearest texels: the panel's glyphs are drawn at their size on whole pixels, where nearest and
+  // bilinear filtering read the same texel, and a software rasteriser pays four times for
+  // bilinear on every pixel of the panel (its fills sample the atlas too)
+  const auto font =
+      static_cast<GLuint>(reinterpret_cast<std::uintptr_t>(ImGui::GetIO().Fonts->TexID));
+  if (font == 0) {
+    ImGui_ImplOpenGL3_Shutdown();
+    return false;
+  }
+  GLint bound = 0;
+  GL_CHECK(glGetIntegerv(GL_TEXTURE_BINDING_2D, &bound));
+  GL_CHECK(glBindTexture(GL_TEXTURE_2D, font));
+  GL_CHECK(glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST));
+  GL_CHECK(glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST));
+  GL_CHECK(glBindTexture(GL_TEXTURE_2D, static_cast<GLuint>(bound)));
+  return true;
 }
 
 void shutdown_imgui_gl() {
@@ -41,20 +62,7 @@ void shutdown_imgui_gl() {
 }
 
 void new_imgui_gl_frame() {
-  ImGui_ImplOpenGL3_NewFrame();  // makes the font atlas's texture on the first frame
-  // nearest texels: the panel's glyphs are drawn at their size on whole pixels, where nearest and
-  // bilinear filtering read the same texel, and a software rasteriser pays four times for
-  // bilinear on every pixel of the panel (its fills sample the atlas too)
-  const auto font =
-      static_cast<GLuint>(reinterpret_cast<std::uintptr_t>(ImGui::GetIO().Fonts->TexID));
-  if (font != 0) {
-    GLint bound = 0;
-    glGetIntegerv(GL_TEXTURE_BINDING_2D, &bound);
-    glBindTexture(GL_TEXTURE_2D, font);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-    glBindTexture(GL_TEXTURE_2D, static_cast<GLuint>(bound));
-  }
+  ImGui_ImplOpenGL3_NewFrame();
 }
 
 void draw_imgui_gl() {
