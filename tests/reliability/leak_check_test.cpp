@@ -1,10 +1,15 @@
 // LeakSanitizer is on in the sanitizer build (./dev test): a leak is found and reported. Without
 // it every "no leaks" result of the suite would be vacuous, so this test fails if LSan was turned
 // off (e.g. ASAN_OPTIONS=detect_leaks=0) and is skipped in builds without AddressSanitizer.
+// Below it, the test harness's answer to LeakSanitizer's own crash at a command's exit.
 #include <gtest/gtest.h>
 
 #include <cstdint>
 #include <cstdlib>
+#include <filesystem>
+#include <string>
+
+#include "run_command.hpp"
 
 #if defined(__has_feature)
 #if __has_feature(address_sanitizer)
@@ -32,6 +37,11 @@ volatile std::uintptr_t g_hidden = 0;
 }
 #endif
 
+std::string slurp_runs(const std::string& dir) {
+  const test::CommandResult r = test::run_command("cat " + dir + "/runs");
+  return r.out;
+}
+
 TEST(LeakSanitizer, FindsALeak) {
 #ifdef MARIONETTE_ASAN
   EXPECT_EQ(__lsan_do_recoverable_leak_check(), 0) << "leaks before the deliberate one";
@@ -43,6 +53,41 @@ TEST(LeakSanitizer, FindsALeak) {
 #else
   GTEST_SKIP() << "built without AddressSanitizer";
 #endif
+}
+
+// A command whose leak checker crashed is run again (test::run_command); a stand-in command
+// prints the sanitizer's line and exits 1 until it has been run `crashes` times.
+std::string crash_then_succeed(const std::string& dir, int crashes) {
+  return "n=$(cat " + dir + "/runs 2>/dev/null || echo 0); n=$((n+1)); echo $n >" + dir +
+         "/runs; if [ $n -le " + std::to_string(crashes) +
+         " ]; then echo '==1==" + test::kLeakCheckerCrash + ".' >&2; exit 1; fi; echo ran $n";
+}
+
+TEST(LeakCheckerCrash, IsRunAgainAndTheCleanRunCounts) {
+  const std::string dir = test::make_temp_dir("lsan-retry");
+  const test::CommandResult r = test::run_command(crash_then_succeed(dir, 2));
+  EXPECT_EQ(r.exit_code, 0);
+  EXPECT_EQ(r.out, "ran 3\n");
+  EXPECT_EQ(r.err, "");
+  std::filesystem::remove_all(dir);
+}
+
+TEST(LeakCheckerCrash, ThatAlwaysCrashesStillFails) {
+  const std::string dir = test::make_temp_dir("lsan-retry");
+  const test::CommandResult r = test::run_command(crash_then_succeed(dir, 100));
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_TRUE(test::leak_checker_crashed(r));
+  EXPECT_EQ(slurp_runs(dir), std::to_string(test::kLeakCheckerAttempts) + "\n");
+  std::filesystem::remove_all(dir);
+}
+
+TEST(LeakCheckerCrash, AnOrdinaryFailureIsNotRunAgain) {
+  const std::string dir = test::make_temp_dir("lsan-retry");
+  const test::CommandResult r =
+      test::run_command("echo x >>" + dir + "/runs; echo 'bad input' >&2; exit 2");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(slurp_runs(dir), "x\n");
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace
