@@ -443,9 +443,9 @@ int run(const ParsedArgs& args, std::ostream&, std::ostream& err) {
                stats.recent_fps()};
       shown_at = now;
     }
-    render::build_panel(session, shown);
+    const render::PanelRect panel = render::build_panel(session, shown);
     ImGui::Render();
-    render::draw_imgui_gl();
+    render::draw_imgui_gl(panel);
     if (screenshot && glfwWindowShouldClose(w)) last_frame = render::read_framebuffer(fw, fh);
     glfwSwapBuffers(w);
 

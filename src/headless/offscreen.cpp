@@ -67,13 +67,14 @@ Result<render::Image> OffscreenRenderer::render(PosingSession& session, bool ui,
     io.MousePos = ImVec2(-FLT_MAX, -FLT_MAX);  // no cursor: nothing hovered
     const bool settled = panel_size_.width == v.width && panel_size_.height == v.height;
     panel_size_ = v;
+    render::PanelRect panel;
     for (int frame = 0; frame < (settled ? 1 : kPanelWarmupFrames); ++frame) {
       render::new_imgui_gl_frame();
       ImGui::NewFrame();
-      render::build_panel(session, stats);
+      panel = render::build_panel(session, stats);
       ImGui::Render();
     }
-    render::draw_imgui_gl();
+    render::draw_imgui_gl(panel);
   }
   GL_CHECK(glFinish());
   return render::read_framebuffer(v.width, v.height);

@@ -2,11 +2,20 @@
 
 #include <imgui_impl_opengl3.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 
 #include "gl.hpp"
 
 namespace marionette::render {
+namespace {
+
+// The panel's background, opaque: the look of the translucent one it replaced (80% of
+// (0.07, 0.08, 0.10) over the scene's grey), whose blending cost a fifth of the panel's drawing.
+constexpr float kPanelBackground[3] = {0.125f, 0.14f, 0.17f};
+
+}  // namespace
 
 ImGuiContext* create_imgui_context() {
   ImGuiContext* context = ImGui::CreateContext();
@@ -15,7 +24,7 @@ ImGuiContext* create_imgui_context() {
   io.LogFilename = nullptr;
   ImGui::StyleColorsDark();
   ImGuiStyle& style = ImGui::GetStyle();
-  style.WindowRounding = 6.0f;
+  style.WindowRounding = 0.0f;  // the background is a filled rectangle
   style.FrameRounding = 3.0f;
   style.GrabRounding = 3.0f;
   style.WindowBorderSize = 0.0f;
@@ -24,7 +33,7 @@ ImGuiContext* create_imgui_context() {
   style.AntiAliasedLinesUseTex = false;
   style.WindowPadding = ImVec2(10, 8);
   style.ItemSpacing = ImVec2(8, 5);
-  style.Colors[ImGuiCol_WindowBg] = ImVec4(0.07f, 0.08f, 0.10f, 0.80f);
+  style.Colors[ImGuiCol_WindowBg] = ImVec4(0.0f, 0.0f, 0.0f, 0.0f);  // ImGui draws none
   style.Colors[ImGuiCol_FrameBg] = ImVec4(0.20f, 0.22f, 0.27f, 0.90f);
   style.Colors[ImGuiCol_SliderGrab] = ImVec4(0.95f, 0.70f, 0.25f, 1.0f);
   style.Colors[ImGuiCol_SliderGrabActive] = ImVec4(1.0f, 0.83f, 0.26f, 1.0f);
@@ -65,8 +74,24 @@ void new_imgui_gl_frame() {
   ImGui_ImplOpenGL3_NewFrame();
 }
 
-void draw_imgui_gl() {
-  ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+void draw_imgui_gl(const PanelRect& panel) {
+  const ImDrawData* data = ImGui::GetDrawData();
+  if (!data) return;
+  if (!panel.empty()) {
+    // ImGui's pixels to the framebuffer's, bottom-up; whole pixels covering the rectangle
+    const ImVec2 scale = data->FramebufferScale;
+    const float fb_height = data->DisplaySize.y * scale.y;
+    const int x0 = static_cast<int>(std::floor(panel.x * scale.x));
+    const int x1 = static_cast<int>(std::ceil((panel.x + panel.width) * scale.x));
+    const int y0 = static_cast<int>(std::floor(fb_height - (panel.y + panel.height) * scale.y));
+    const int y1 = static_cast<int>(std::ceil(fb_height - panel.y * scale.y));
+    GL_CHECK(glEnable(GL_SCISSOR_TEST));
+    GL_CHECK(glScissor(x0, y0, std::max(x1 - x0, 0), std::max(y1 - y0, 0)));
+    GL_CHECK(glClearColor(kPanelBackground[0], kPanelBackground[1], kPanelBackground[2], 1.0f));
+    GL_CHECK(glClear(GL_COLOR_BUFFER_BIT));
+    GL_CHECK(glDisable(GL_SCISSOR_TEST));
+  }
+  ImGui_ImplOpenGL3_RenderDrawData(const_cast<ImDrawData*>(data));
 }
 
 }  // namespace marionette::render

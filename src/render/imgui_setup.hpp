@@ -7,15 +7,24 @@
 namespace marionette::render {
 
 // Creates and makes current an ImGui context with Marionette's style: no imgui.ini, the built-in
-// font, dark theme with rounded corners.
+// font, dark theme with rounded widgets; windows have no background of ImGui's (draw_imgui_gl
+// fills the panel's).
 ImGuiContext* create_imgui_context();
 
 // Initialises the OpenGL 3 backend (compiled against glad) for the current GL context; false if it
 // failed.
 bool init_imgui_gl();
 void shutdown_imgui_gl();
-// Draws the ImGui frame just rendered (after ImGui::Render) into the bound framebuffer.
-void draw_imgui_gl();
+// A rectangle of the display in ImGui's pixels (top-left origin); empty: nothing.
+struct PanelRect {
+  float x = 0.0f, y = 0.0f, width = 0.0f, height = 0.0f;
+  bool empty() const { return width <= 0.0f || height <= 0.0f; }
+};
+
+// Draws the ImGui frame just rendered (after ImGui::Render) into the bound framebuffer, the
+// panel's window (build_panel's rectangle) on an opaque background filled here: a clear of a
+// scissored rectangle costs a software rasteriser a fraction of ImGui's blended triangles.
+void draw_imgui_gl(const PanelRect& panel);
 // Starts a backend frame (before ImGui::NewFrame).
 void new_imgui_gl_frame();
 

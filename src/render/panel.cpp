@@ -1,6 +1,7 @@
 #include "panel.hpp"
 
 #include <imgui.h>
+#include <imgui_internal.h>  // GetCurrentWindowRead: whether the panel is shown this frame
 
 #include <algorithm>
 #include <cmath>
@@ -251,7 +252,7 @@ const char* const kKeyHelp =
     "Ctrl+Z undo  Ctrl+Shift+Z redo  B balance\n"
     "G walk  arrows steer  S skin  H help  Esc quit";
 
-void build_panel(PosingSession& session, const PanelStats& stats) {
+PanelRect build_panel(PosingSession& session, const PanelStats& stats) {
   ImGui::SetNextWindowPos(ImVec2(kPanelMargin, kPanelMargin), ImGuiCond_Always);
   // never taller than the window: what does not fit scrolls (the wheel over the panel)
   ImGui::SetNextWindowSizeConstraints(
@@ -354,7 +355,13 @@ void build_panel(PosingSession& session, const PanelStats& stats) {
     ImGui::TextDisabled("V: PNG frames  B: COM over the feet");
     ImGui::TextDisabled("G: walk (bug, humanoid), arrows steer");
   }
+  PanelRect rect;
+  if (!ImGui::GetCurrentWindowRead()->Hidden) {
+    const ImVec2 pos = ImGui::GetWindowPos(), size = ImGui::GetWindowSize();
+    rect = {pos.x, pos.y, size.x, size.y};
+  }
   ImGui::End();
+  return rect;
 }
 
 }  // namespace marionette::render

@@ -3,6 +3,7 @@
 // ImGui::Render(); its sliders and checkbox change the session directly.
 #pragma once
 
+#include "imgui_setup.hpp"
 #include "marionette/posing_session.hpp"
 
 namespace marionette::render {
@@ -21,6 +22,8 @@ struct PanelStats {
 // The one-line key reference shown at the bottom of the panel.
 extern const char* const kKeyHelp;
 
-void build_panel(PosingSession& session, const PanelStats& stats);
+// Builds the panel's window; returns its rectangle (empty while ImGui keeps it hidden, on the
+// frame it first measures it), for draw_imgui_gl.
+PanelRect build_panel(PosingSession& session, const PanelStats& stats);
 
 }  // namespace marionette::render
