@@ -75,7 +75,7 @@ void new_imgui_gl_frame() {
 }
 
 void draw_imgui_gl(const PanelRect& panel) {
-  const ImDrawData* data = ImGui::GetDrawData();
+  ImDrawData* data = ImGui::GetDrawData();
   if (!data) return;
   if (!panel.empty()) {
     // ImGui's pixels to the framebuffer's, bottom-up; whole pixels covering the rectangle
@@ -91,7 +91,7 @@ void draw_imgui_gl(const PanelRect& panel) {
     GL_CHECK(glClear(GL_COLOR_BUFFER_BIT));
     GL_CHECK(glDisable(GL_SCISSOR_TEST));
   }
-  ImGui_ImplOpenGL3_RenderDrawData(const_cast<ImDrawData*>(data));
+  ImGui_ImplOpenGL3_RenderDrawData(data);
 }
 
 }  // namespace marionette::render

@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <string>
 
+#include "marionette/file_io.hpp"
 #include "run_command.hpp"
 
 #if defined(__has_feature)
@@ -37,9 +38,10 @@ volatile std::uintptr_t g_hidden = 0;
 }
 #endif
 
-std::string slurp_runs(const std::string& dir) {
-  const test::CommandResult r = test::run_command("cat " + dir + "/runs");
-  return r.out;
+// What the stand-in commands below wrote to DIR/runs, one line per run.
+std::string runs_file(const std::string& dir) {
+  const Result<std::string> text = read_file(dir + "/runs");
+  return text ? *text : std::string();
 }
 
 TEST(LeakSanitizer, FindsALeak) {
@@ -77,7 +79,7 @@ TEST(LeakCheckerCrash, ThatAlwaysCrashesStillFails) {
   const test::CommandResult r = test::run_command(crash_then_succeed(dir, 100));
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_TRUE(test::leak_checker_crashed(r));
-  EXPECT_EQ(slurp_runs(dir), std::to_string(test::kLeakCheckerAttempts) + "\n");
+  EXPECT_EQ(runs_file(dir), std::to_string(test::kLeakCheckerAttempts) + "\n");
   std::filesystem::remove_all(dir);
 }
 
@@ -86,7 +88,7 @@ TEST(LeakCheckerCrash, AnOrdinaryFailureIsNotRunAgain) {
   const test::CommandResult r =
       test::run_command("echo x >>" + dir + "/runs; echo 'bad input' >&2; exit 2");
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_EQ(slurp_runs(dir), "x\n");
+  EXPECT_EQ(runs_file(dir), "x\n");
   std::filesystem::remove_all(dir);
 }
 
