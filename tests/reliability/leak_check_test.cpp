@@ -1,15 +1,16 @@
 // LeakSanitizer is on in the sanitizer build (./dev test): a leak is found and reported. Without
 // it every "no leaks" result of the suite would be vacuous, so this test fails if LSan was turned
 // off (e.g. ASAN_OPTIONS=detect_leaks=0) and is skipped in builds without AddressSanitizer.
-// Below it, the test harness's answer to LeakSanitizer's own crash at a command's exit.
+// Below it, the runtime's defaults of src/sanitizer_options.cpp are checked in effect.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
+#include <climits>
 #include <cstdint>
 #include <cstdlib>
-#include <filesystem>
 #include <string>
 
-#include "marionette/file_io.hpp"
 #include "run_command.hpp"
 
 #if defined(__has_feature)
@@ -38,12 +39,6 @@ volatile std::uintptr_t g_hidden = 0;
 }
 #endif
 
-// What the stand-in commands below wrote to DIR/runs, one line per run.
-std::string runs_file(const std::string& dir) {
-  const Result<std::string> text = read_file(dir + "/runs");
-  return text ? *text : std::string();
-}
-
 TEST(LeakSanitizer, FindsALeak) {
 #ifdef MARIONETTE_ASAN
   EXPECT_EQ(__lsan_do_recoverable_leak_check(), 0) << "leaks before the deliberate one";
@@ -57,39 +52,28 @@ TEST(LeakSanitizer, FindsALeak) {
 #endif
 }
 
-// A command whose leak checker crashed is run again (test::run_command); a stand-in command
-// prints the sanitizer's line and exits 1 until it has been run `crashes` times.
-std::string crash_then_succeed(const std::string& dir, int crashes) {
-  return "n=$(cat " + dir + "/runs 2>/dev/null || echo 0); n=$((n+1)); echo $n >" + dir +
-         "/runs; if [ $n -le " + std::to_string(crashes) +
-         " ]; then echo '==1==" + test::kLeakCheckerCrash + ".' >&2; exit 1; fi; echo ran $n";
+// The runtime's own list of its flags (ASAN_OPTIONS=help=1), as `executable ARGS` prints it.
+std::string sanitizer_flags_of(const std::string& executable, const std::string& args) {
+  return test::run_command("ASAN_OPTIONS=help=1 " + executable + " " + args).err;
 }
 
-TEST(LeakCheckerCrash, IsRunAgainAndTheCleanRunCounts) {
-  const std::string dir = test::make_temp_dir("lsan-retry");
-  const test::CommandResult r = test::run_command(crash_then_succeed(dir, 2));
-  EXPECT_EQ(r.exit_code, 0);
-  EXPECT_EQ(r.out, "ran 3\n");
-  EXPECT_EQ(r.err, "");
-  std::filesystem::remove_all(dir);
-}
-
-TEST(LeakCheckerCrash, ThatAlwaysCrashesStillFails) {
-  const std::string dir = test::make_temp_dir("lsan-retry");
-  const test::CommandResult r = test::run_command(crash_then_succeed(dir, 100));
-  EXPECT_EQ(r.exit_code, 1);
-  EXPECT_TRUE(test::leak_checker_crashed(r));
-  EXPECT_EQ(runs_file(dir), std::to_string(test::kLeakCheckerAttempts) + "\n");
-  std::filesystem::remove_all(dir);
-}
-
-TEST(LeakCheckerCrash, AnOrdinaryFailureIsNotRunAgain) {
-  const std::string dir = test::make_temp_dir("lsan-retry");
-  const test::CommandResult r =
-      test::run_command("echo x >>" + dir + "/runs; echo 'bad input' >&2; exit 2");
-  EXPECT_EQ(r.exit_code, 2);
-  EXPECT_EQ(runs_file(dir), "x\n");
-  std::filesystem::remove_all(dir);
+// src/sanitizer_options.cpp turns off the __tls_get_addr interceptor whose mistaken ranges crash
+// LeakSanitizer's tracer at exit: in the marionette executable the tests run, and in the test
+// binaries (this one stands for them; each links the same object).
+TEST(LeakSanitizer, DoesNotInterceptTlsGetAddr) {
+#ifdef MARIONETTE_ASAN
+  const std::string flag =
+      "intercept_tls_get_addr\n\t\t- Intercept __tls_get_addr. (Current Value: ";
+  char self[PATH_MAX] = {};
+  ASSERT_GT(readlink("/proc/self/exe", self, sizeof self - 1), 0);
+  for (const std::string& flags : {sanitizer_flags_of(test::marionette_exe(), "--help"),
+                                   sanitizer_flags_of(self, "--gtest_list_tests")}) {
+    ASSERT_NE(flags.find(flag), std::string::npos) << flags.substr(0, 2000);
+    EXPECT_EQ(flags.substr(flags.find(flag) + flag.size(), 6), "false)");
+  }
+#else
+  GTEST_SKIP() << "built without AddressSanitizer";
+#endif
 }
 
 }  // namespace

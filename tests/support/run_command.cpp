@@ -3,13 +3,10 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include <chrono>
-#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
-#include <thread>
 
 namespace marionette::test {
 namespace {
@@ -21,19 +18,6 @@ std::string slurp(const std::string& path) {
   return s.str();
 }
 
-CommandResult run_once(const std::string& command) {
-  const std::string dir = make_temp_dir("cmd");
-  const std::string out = dir + "/out", err = dir + "/err";
-  const std::string full = "(" + command + ") >" + out + " 2>" + err;
-  const int status = std::system(full.c_str());
-  CommandResult r;
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.out = slurp(out);
-  r.err = slurp(err);
-  std::filesystem::remove_all(dir);
-  return r;
-}
-
 }  // namespace
 
 std::string make_temp_dir(const std::string& tag) {
@@ -43,21 +27,16 @@ std::string make_temp_dir(const std::string& tag) {
   return pattern;
 }
 
-bool leak_checker_crashed(const CommandResult& r) {
-  return r.err.find(kLeakCheckerCrash) != std::string::npos;
-}
-
 CommandResult run_command(const std::string& command) {
+  const std::string dir = make_temp_dir("cmd");
+  const std::string out = dir + "/out", err = dir + "/err";
+  const std::string full = "(" + command + ") >" + out + " 2>" + err;
+  const int status = std::system(full.c_str());
   CommandResult r;
-  for (int attempt = 1; attempt <= kLeakCheckerAttempts; ++attempt) {
-    r = run_once(command);
-    if (!leak_checker_crashed(r)) break;
-    // the command had already finished: LeakSanitizer runs after main returns
-    std::fprintf(stderr, "run_command: LeakSanitizer's tracer crashed (attempt %d of %d): %s\n",
-                 attempt, kLeakCheckerAttempts, command.c_str());
-    if (attempt < kLeakCheckerAttempts)
-      std::this_thread::sleep_for(std::chrono::milliseconds(250 * attempt));
-  }
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.out = slurp(out);
+  r.err = slurp(err);
+  std::filesystem::remove_all(dir);
   return r;
 }
 
