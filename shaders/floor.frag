@@ -12,6 +12,7 @@ uniform float u_half_size;   // metres
 uniform float u_minor;       // grid spacing, metres; the major spacing is 10 times it
 uniform vec3 u_floor_color;  // sRGB
 uniform vec3 u_line_color;   // sRGB
+uniform float u_fade_from;   // where it starts fading, in half sizes from its centre
 
 out vec4 frag_color;
 
@@ -38,5 +39,5 @@ void main() {
   vec2 d = uv - 0.5;
   vec3 background = mix(u_bottom, u_top, smoothstep(0.0, 1.0, uv.y)) * (1.0 - 0.25 * dot(d, d));
   float r = length(p - u_center) / u_half_size;
-  frag_color = vec4(mix(c, background, smoothstep(0.55, 1.0, r)), 1.0);
+  frag_color = vec4(mix(c, background, smoothstep(u_fade_from, 1.0, r)), 1.0);
 }

@@ -33,8 +33,10 @@ constexpr float kBlobStrength = 0.35f;  // darkening of the soft contact shadow 
 // the contact shadow is drawn out to this many of its radii, where it darkens by
 // kBlobStrength * exp(-2.5 * 1.5^2) = 0.1% (a third of a level of 255)
 constexpr double kBlobReach = 1.5;
-// the floor extends this many characteristic lengths from the root, then fades out
+// the floor extends this many characteristic lengths from the root, and fades out from this
+// fraction of that on
 constexpr double kFloorHalfSize = 3.0;
+constexpr float kFloorFadeFrom = 0.55f;
 // the skin reaches a little beyond the link shapes (fillets at the joints), characteristic lengths
 constexpr double kSkinBoundsMargin = 0.03;
 
@@ -124,7 +126,7 @@ double decade_below(double x) {
 
 struct Renderer::Impl {
   Program mesh, capsule, capsule_quad, ellipsoid, ellipsoid_quad, background, floor, floor_shadow,
-      shadow, shadow_splat, overlay, composite, copy;
+      floor_shadow_fade, shadow, shadow_splat, overlay, composite, composite_single, copy;
   Program skin, skin_shadow;
   std::unique_ptr<SkinGpu> skin_gpu;   // the last skin drawn, uploaded
   std::vector<Rigid> bones;            // its bone transforms, per frame
@@ -233,7 +235,8 @@ struct Renderer::Impl {
     constexpr int kStep = 64;
     const int cw = std::min(std::max(w, scene_width) + kStep, width);
     const int ch = std::min(std::max(h, scene_height) + kStep, height);
-    for (int s : {std::min(kWantedSamples, max_samples), 0}) {
+    // exactly kWantedSamples (shaders/composite.frag resolves that many) or none
+    for (int s : {max_samples >= kWantedSamples ? kWantedSamples : 0, 0}) {
       GL_CHECK(glGenFramebuffers(1, &scene_fbo));
       GL_CHECK(glBindFramebuffer(GL_FRAMEBUFFER, scene_fbo));
       scene_color = color_texture(s, cw, ch);
@@ -439,21 +442,24 @@ Result<std::unique_ptr<Renderer>> Renderer::create() {
     const char* vertex;
     const char* fragment;
   };
-  for (const Build& b : {Build{&impl->mesh, "mesh.vert", "mesh.frag"},
-                         Build{&impl->capsule, "impostor.vert", "capsule.frag"},
-                         Build{&impl->ellipsoid, "impostor.vert", "ellipsoid.frag"},
-                         Build{&impl->ellipsoid_quad, "impostor_quad.vert", "ellipsoid.frag"},
-                         Build{&impl->capsule_quad, "impostor_quad.vert", "capsule.frag"},
-                         Build{&impl->background, "background.vert", "background.frag"},
-                         Build{&impl->floor, "floor.vert", "floor.frag"},
-                         Build{&impl->floor_shadow, "floor_shadow.vert", "floor_shadow.frag"},
-                         Build{&impl->shadow, "shadow.vert", "shadow.frag"},
-                         Build{&impl->shadow_splat, "shadow_splat.vert", "shadow_splat.frag"},
-                         Build{&impl->overlay, "overlay.vert", "overlay.frag"},
-                         Build{&impl->composite, "composite.vert", "composite.frag"},
-                         Build{&impl->copy, "background.vert", "copy.frag"},
-                         Build{&impl->skin, "skin.vert", "skin.frag"},
-                         Build{&impl->skin_shadow, "skin_shadow.vert", "shadow.frag"}}) {
+  for (const Build& b :
+       {Build{&impl->mesh, "mesh.vert", "mesh.frag"},
+        Build{&impl->capsule, "impostor.vert", "capsule.frag"},
+        Build{&impl->ellipsoid, "impostor.vert", "ellipsoid.frag"},
+        Build{&impl->ellipsoid_quad, "impostor_quad.vert", "ellipsoid.frag"},
+        Build{&impl->capsule_quad, "impostor_quad.vert", "capsule.frag"},
+        Build{&impl->background, "background.vert", "background.frag"},
+        Build{&impl->floor, "floor.vert", "floor.frag"},
+        Build{&impl->floor_shadow, "floor_shadow.vert", "floor_shadow.frag"},
+        Build{&impl->floor_shadow_fade, "floor_shadow.vert", "floor_shadow_fade.frag"},
+        Build{&impl->shadow, "shadow.vert", "shadow.frag"},
+        Build{&impl->shadow_splat, "shadow_splat.vert", "shadow_splat.frag"},
+        Build{&impl->overlay, "overlay.vert", "overlay.frag"},
+        Build{&impl->composite, "composite.vert", "composite.frag"},
+        Build{&impl->composite_single, "composite.vert", "composite_single.frag"},
+        Build{&impl->copy, "background.vert", "copy.frag"},
+        Build{&impl->skin, "skin.vert", "skin.frag"},
+        Build{&impl->skin_shadow, "skin_shadow.vert", "shadow.frag"}}) {
     Result<Program> p = Program::build(b.vertex, b.fragment);
     if (!p) return make_error(p.error());
     *b.program = std::move(p).value();
@@ -570,6 +576,7 @@ void Renderer::draw(const Scene& scene, unsigned target_framebuffer) {
       GL_CHECK(glUniform1f(fl.uniform("u_minor"), float(decade_below(size) / 10.0)));
       GL_CHECK(glUniform3fv(fl.uniform("u_floor_color"), 1, glm::value_ptr(kFloorColor)));
       GL_CHECK(glUniform3fv(fl.uniform("u_line_color"), 1, glm::value_ptr(kGridColor)));
+      GL_CHECK(glUniform1f(fl.uniform("u_fade_from"), kFloorFadeFrom));
       r.floor_quad.draw();
     }
     r.env_key = env_key;
@@ -609,8 +616,14 @@ void Renderer::draw(const Scene& scene, unsigned target_framebuffer) {
     if (with_shadow) {
       const FloorShadow& shadow = floor_shadow;
       GL_CHECK(glBlendFunc(GL_ZERO, GL_SRC_COLOR));
-      const Program& fs = r.floor_shadow;
+      // the fade's program only where the square reaches the floor's fading edge (its farthest
+      // point is a corner): elsewhere the fade is exactly 0, and computing it per pixel would cost
+      // a fifth of the pass
+      const Vec2 from_floor = glm::abs(shadow.center - Vec2(root.x, root.y)) + shadow.half_size;
+      const bool fades = glm::length(from_floor) > kFloorFadeFrom * kFloorHalfSize * size;
+      const Program& fs = fades ? r.floor_shadow_fade : r.floor_shadow;
       GL_CHECK(glUseProgram(fs.id()));
+      GL_CHECK(glUniform1f(fs.uniform("u_fade_from"), kFloorFadeFrom));
       GL_CHECK(
           glUniformMatrix4fv(fs.uniform("u_view_projection"), 1, GL_FALSE, glm::value_ptr(vpf)));
       GL_CHECK(glUniform2f(fs.uniform("u_center"), float(shadow.center.x), float(shadow.center.y)));
@@ -835,16 +848,13 @@ void Renderer::draw(const Scene& scene, unsigned target_framebuffer) {
   GL_CHECK(glEnable(GL_BLEND));
   if (rect[2] > rect[0] && rect[3] > rect[1] && !r.composite_quads.empty()) {
     GL_CHECK(glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA));
-    const Program& co = r.composite;
+    const Program& co = r.samples > 0 ? r.composite : r.composite_single;
     GL_CHECK(glUseProgram(co.id()));
     GL_CHECK(glUniform2f(co.uniform("u_viewport"), float(w), float(h)));
-    GL_CHECK(glUniform1i(co.uniform("u_character_samples"), 0));
-    GL_CHECK(glUniform1i(co.uniform("u_character"), 1));
-    GL_CHECK(glUniform1i(co.uniform("u_samples"), r.samples));
+    GL_CHECK(glUniform1i(co.uniform("u_character"), 0));
     GL_CHECK(glUniform2i(co.uniform("u_origin"), rect[0], rect[1]));
-    const GLenum unit = r.samples > 0 ? GL_TEXTURE0 : GL_TEXTURE1;
     const GLenum kind = r.samples > 0 ? GL_TEXTURE_2D_MULTISAMPLE : GL_TEXTURE_2D;
-    GL_CHECK(glActiveTexture(unit));
+    GL_CHECK(glActiveTexture(GL_TEXTURE0));
     GL_CHECK(glBindTexture(kind, r.scene_color));
     GL_CHECK(glBindVertexArray(r.composite_vao));
     GL_CHECK(glBindBuffer(GL_ARRAY_BUFFER, r.composite_vbo));
@@ -853,7 +863,6 @@ void Renderer::draw(const Scene& scene, unsigned target_framebuffer) {
                           r.composite_quads.data(), GL_STREAM_DRAW));
     GL_CHECK(glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(r.composite_quads.size() / 2)));
     GL_CHECK(glBindTexture(kind, 0));
-    GL_CHECK(glActiveTexture(GL_TEXTURE0));
   }
   GL_CHECK(glDisable(GL_BLEND));
 

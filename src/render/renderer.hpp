@@ -42,7 +42,8 @@ Scene scene_of(const PosingSession& session);
 
 class Renderer {
  public:
-  // Multisample count asked for; fewer if the context allows fewer (0: none).
+  // Multisample count asked for: exactly this many (shaders/composite.frag resolves 4), or none
+  // if the context cannot give them.
   static constexpr int kWantedSamples = 4;
 
   // Needs a current OpenGL 3.3+ core context with glad loaded. Builds the shaders (an error is
