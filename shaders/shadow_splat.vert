@@ -11,9 +11,8 @@ const int kPasses = 4;  // kShadowPasses in src/render/renderer.cpp: one per RGB
 uniform mat4 u_map_from_world;  // floor xy -> the map's -1..1
 uniform vec2 u_slopes[kPasses];
 
-out vec2 v_floor;            // floor xy
-flat out vec4 v_segment;     // the flattened ends, floor xy
-flat out float v_radius;
+out vec2 v_local;            // the floor point along and across the flattened segment, from its middle
+flat out vec2 v_stadium;     // half the segment's length, the radius squared
 flat out vec4 v_channel;
 
 const vec2 kCorners[6] = vec2[6](vec2(-1, -1), vec2(1, -1), vec2(1, 1), vec2(-1, -1), vec2(1, 1),
@@ -31,9 +30,9 @@ void main() {
   vec2 u = len > 1e-9 ? d / len : vec2(1.0, 0.0);
   vec2 n = vec2(-u.y, u.x);
   vec2 c = kCorners[gl_VertexID];
-  v_floor = 0.5 * (a + b) + u * c.x * (0.5 * len + r) + n * c.y * r;
-  v_segment = vec4(a, b);
-  v_radius = r;
+  v_local = vec2(c.x * (0.5 * len + r), c.y * r);
+  v_stadium = vec2(0.5 * len, r * r);
   v_channel = vec4(equal(ivec4(pass), ivec4(0, 1, 2, 3)));
-  gl_Position = u_map_from_world * vec4(v_floor, 0.0, 1.0);
+  vec2 floor_point = 0.5 * (a + b) + u * v_local.x + n * v_local.y;
+  gl_Position = u_map_from_world * vec4(floor_point, 0.0, 1.0);
 }

@@ -432,9 +432,8 @@ int run(const ParsedArgs& args, std::ostream&, std::ostream& err) {
     last = now;
     const double drawing = glfwGetTime();
 
-    // draw: the scene (recorded while V is on), then the panel over it
-    renderer->draw(render::scene_of(session), 0);
-    recorder.frame(session, fw, fh);
+    // draw: the panel built, the scene drawn (recorded while V is on), then the panel over it;
+    // what the panel covers is not drawn twice, unless the scene is being recorded
     render::new_imgui_gl_frame();
     ImGui_ImplGlfw_NewFrame();
     ImGui::NewFrame();
@@ -445,6 +444,10 @@ int run(const ParsedArgs& args, std::ostream&, std::ostream& err) {
     }
     const render::PanelRect panel = render::build_panel(session, shown);
     ImGui::Render();
+    render::Scene scene = render::scene_of(session);
+    if (!session.recording()) scene.covered = render::panel_pixels(panel);
+    renderer->draw(scene, 0);
+    recorder.frame(session, fw, fh);
     render::draw_imgui_gl(panel);
     if (screenshot && glfwWindowShouldClose(w)) last_frame = render::read_framebuffer(fw, fh);
     glfwSwapBuffers(w);

@@ -53,8 +53,9 @@ Result<render::Image> OffscreenRenderer::render(PosingSession& session, bool ui,
   const Viewport& v = session.viewport();
   Result<void> fitted = fit(v);
   if (!fitted) return make_error(fitted.error());
-  renderer_->draw(render::scene_of(session), 0);
-  if (ui) {
+  if (!ui) {
+    renderer_->draw(render::scene_of(session), 0);
+  } else {
     if (!imgui_) {
       imgui_ = render::create_imgui_context();
       if (!render::init_imgui_gl()) return make_error("Dear ImGui: the OpenGL 3 backend failed");
@@ -74,6 +75,10 @@ Result<render::Image> OffscreenRenderer::render(PosingSession& session, bool ui,
       panel = render::build_panel(session, stats);
       ImGui::Render();
     }
+    // the scene, then the panel over it: what the panel covers is not drawn twice
+    render::Scene scene = render::scene_of(session);
+    scene.covered = render::panel_pixels(panel);
+    renderer_->draw(scene, 0);
     render::draw_imgui_gl(panel);
   }
   GL_CHECK(glFinish());

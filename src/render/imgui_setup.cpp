@@ -74,19 +74,24 @@ void new_imgui_gl_frame() {
   ImGui_ImplOpenGL3_NewFrame();
 }
 
+ScreenRect panel_pixels(const PanelRect& panel) {
+  const ImDrawData* data = ImGui::GetDrawData();
+  if (!data || panel.empty()) return {};
+  // ImGui's pixels to the framebuffer's, bottom-up; whole pixels covering the rectangle
+  const ImVec2 scale = data->FramebufferScale;
+  const float fb_height = data->DisplaySize.y * scale.y;
+  return {static_cast<int>(std::floor(panel.x * scale.x)),
+          static_cast<int>(std::floor(fb_height - (panel.y + panel.height) * scale.y)),
+          static_cast<int>(std::ceil((panel.x + panel.width) * scale.x)),
+          static_cast<int>(std::ceil(fb_height - panel.y * scale.y))};
+}
+
 void draw_imgui_gl(const PanelRect& panel) {
   ImDrawData* data = ImGui::GetDrawData();
   if (!data) return;
-  if (!panel.empty()) {
-    // ImGui's pixels to the framebuffer's, bottom-up; whole pixels covering the rectangle
-    const ImVec2 scale = data->FramebufferScale;
-    const float fb_height = data->DisplaySize.y * scale.y;
-    const int x0 = static_cast<int>(std::floor(panel.x * scale.x));
-    const int x1 = static_cast<int>(std::ceil((panel.x + panel.width) * scale.x));
-    const int y0 = static_cast<int>(std::floor(fb_height - (panel.y + panel.height) * scale.y));
-    const int y1 = static_cast<int>(std::ceil(fb_height - panel.y * scale.y));
+  if (const ScreenRect r = panel_pixels(panel); !r.empty()) {
     GL_CHECK(glEnable(GL_SCISSOR_TEST));
-    GL_CHECK(glScissor(x0, y0, std::max(x1 - x0, 0), std::max(y1 - y0, 0)));
+    GL_CHECK(glScissor(r.x0, r.y0, r.x1 - r.x0, r.y1 - r.y0));
     GL_CHECK(glClearColor(kPanelBackground[0], kPanelBackground[1], kPanelBackground[2], 1.0f));
     GL_CHECK(glClear(GL_COLOR_BUFFER_BIT));
     GL_CHECK(glDisable(GL_SCISSOR_TEST));

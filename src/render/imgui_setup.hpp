@@ -4,6 +4,8 @@
 
 #include <imgui.h>
 
+#include "renderer.hpp"
+
 namespace marionette::render {
 
 // Creates and makes current an ImGui context with Marionette's style: no imgui.ini, the built-in
@@ -20,6 +22,10 @@ struct PanelRect {
   float x = 0.0f, y = 0.0f, width = 0.0f, height = 0.0f;
   bool empty() const { return width <= 0.0f || height <= 0.0f; }
 };
+
+// The pixels of the framebuffer (GL's, bottom-up) that draw_imgui_gl paints over opaquely: the
+// panel's rectangle in whole pixels; empty before ImGui::Render or for an empty panel.
+ScreenRect panel_pixels(const PanelRect& panel);
 
 // Draws the ImGui frame just rendered (after ImGui::Render) into the bound framebuffer, the
 // panel's window (build_panel's rectangle) on an opaque background filled here: a clear of a

@@ -600,6 +600,28 @@ void Renderer::draw(const Scene& scene, unsigned target_framebuffer) {
   } floor_shadow;
   int rect[4] = {0, 0, 0, 0};  // x0, y0, x1, y1, GL's bottom-up pixels; empty: no character
 
+  // draws with `draw_call` where the viewport is not covered (scene.covered): in up to four
+  // scissored rectangles around the cover, or everywhere when nothing covers it
+  const ScreenRect cover{std::clamp(scene.covered.x0, 0, w), std::clamp(scene.covered.y0, 0, h),
+                         std::clamp(scene.covered.x1, 0, w), std::clamp(scene.covered.y1, 0, h)};
+  auto outside_cover = [&](auto&& draw_call) {
+    if (cover.empty()) {
+      draw_call();
+      return;
+    }
+    const ScreenRect parts[4] = {{0, 0, w, cover.y0},
+                                 {0, cover.y1, w, h},
+                                 {0, cover.y0, cover.x0, cover.y1},
+                                 {cover.x1, cover.y0, w, cover.y1}};
+    GL_CHECK(glEnable(GL_SCISSOR_TEST));
+    for (const ScreenRect& p : parts) {
+      if (p.empty()) continue;
+      GL_CHECK(glScissor(p.x0, p.y0, p.x1 - p.x0, p.y1 - p.y0));
+      draw_call();
+    }
+    GL_CHECK(glDisable(GL_SCISSOR_TEST));
+  };
+
   // the environment copied to the target, and the character's shadows multiplied onto its floor;
   // done as soon as the shadow map is, so the rasteriser's threads fill the target while the
   // character is set up
@@ -611,7 +633,7 @@ void Renderer::draw(const Scene& scene, unsigned target_framebuffer) {
     GL_CHECK(glUseProgram(r.copy.id()));
     GL_CHECK(glUniform1i(r.copy.uniform("u_image"), 0));
     GL_CHECK(glBindTexture(GL_TEXTURE_2D, r.env_color));
-    GL_CHECK(glDrawArrays(GL_TRIANGLES, 0, 3));
+    outside_cover([] { GL_CHECK(glDrawArrays(GL_TRIANGLES, 0, 3)); });
     GL_CHECK(glEnable(GL_BLEND));
     if (with_shadow) {
       const FloorShadow& shadow = floor_shadow;
@@ -639,7 +661,7 @@ void Renderer::draw(const Scene& scene, unsigned target_framebuffer) {
       GL_CHECK(glUniform1f(fs.uniform("u_shadow_opacity"), kShadowOpacity));
       GL_CHECK(glUniform1i(fs.uniform("u_shadow_map"), 0));
       GL_CHECK(glBindTexture(GL_TEXTURE_2D, r.shadow_map));
-      r.floor_quad.draw();
+      outside_cover([&] { r.floor_quad.draw(); });
     }
     GL_CHECK(glBindTexture(GL_TEXTURE_2D, 0));
     GL_CHECK(glDisable(GL_BLEND));
@@ -861,7 +883,9 @@ void Renderer::draw(const Scene& scene, unsigned target_framebuffer) {
     GL_CHECK(glBufferData(GL_ARRAY_BUFFER,
                           static_cast<GLsizeiptr>(r.composite_quads.size() * sizeof(float)),
                           r.composite_quads.data(), GL_STREAM_DRAW));
-    GL_CHECK(glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(r.composite_quads.size() / 2)));
+    outside_cover([&] {
+      GL_CHECK(glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(r.composite_quads.size() / 2)));
+    });
     GL_CHECK(glBindTexture(kind, 0));
   }
   GL_CHECK(glDisable(GL_BLEND));

@@ -20,6 +20,12 @@
 namespace marionette::render {
 
 // What to draw: a pose of a skeleton seen through a camera.
+// A rectangle of pixels, [x0, x1) x [y0, y1), GL's bottom-up pixels.
+struct ScreenRect {
+  int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+  bool empty() const { return x1 <= x0 || y1 <= y0; }
+};
+
 struct Scene {
   const Skeleton* skeleton = nullptr;  // both must outlive the draw() call
   const Pose* pose = nullptr;
@@ -35,6 +41,9 @@ struct Scene {
   // When set (it must outlive draw()), the skin is drawn, deformed by the pose (linear blend
   // skinning in shaders/skin.vert), instead of the link shapes.
   const SkinMesh* skin = nullptr;
+  // Painted over opaquely after draw() (the panel): draw() may leave it as it was. On a software
+  // rasteriser the full-screen passes pay for every pixel they fill.
+  ScreenRect covered;
 };
 
 // The scene the posing window shows for a session: pins in inverse mode, hover highlights.
