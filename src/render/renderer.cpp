@@ -328,7 +328,8 @@ struct Renderer::Impl {
   }
 
   // The tiles of the rectangle [x0, x1) x [y0, y1) (GL's bottom-up pixels) that the character's
-  // shapes and markers may cover, as quads in composite_quads.
+  // shapes and markers may cover, less those wholly within scene.covered, as quads in
+  // composite_quads.
   void build_composite_quads(const Scene& scene, const glm::dmat4& view_projection, int x0, int y0,
                              int x1, int y1) {
     const int w = std::max(scene.viewport.width, 1), h = std::max(scene.viewport.height, 1);
@@ -400,6 +401,14 @@ struct Renderer::Impl {
         const double hi_y = h - std::min({t[0].pixel[1], t[1].pixel[1], t[2].pixel[1]});
         mark(lo_x, lo_y, hi_x, hi_y);
       }
+    // what is painted over afterwards needs no composite
+    const ScreenRect& c = scene.covered;
+    if (!c.empty())
+      for (int ty = 0; ty < ny; ++ty)
+        for (int tx = 0; tx < nx; ++tx)
+          if (x0 + tx * kCompositeTile >= c.x0 && x0 + (tx + 1) * kCompositeTile <= c.x1 &&
+              y0 + ty * kCompositeTile >= c.y0 && y0 + (ty + 1) * kCompositeTile <= c.y1)
+            tiles[ty * nx + tx] = 0;
     // each row's runs of marked tiles, one quad each
     composite_quads.clear();
     for (int ty = 0; ty < ny; ++ty)
@@ -601,7 +610,8 @@ void Renderer::draw(const Scene& scene, unsigned target_framebuffer) {
   int rect[4] = {0, 0, 0, 0};  // x0, y0, x1, y1, GL's bottom-up pixels; empty: no character
 
   // draws with `draw_call` where the viewport is not covered (scene.covered): in up to four
-  // scissored rectangles around the cover, or everywhere when nothing covers it
+  // scissored rectangles around the cover, or everywhere when nothing covers it (for the
+  // full-screen passes; the composite leaves out the covered tiles instead)
   const ScreenRect cover{std::clamp(scene.covered.x0, 0, w), std::clamp(scene.covered.y0, 0, h),
                          std::clamp(scene.covered.x1, 0, w), std::clamp(scene.covered.y1, 0, h)};
   auto outside_cover = [&](auto&& draw_call) {
@@ -645,7 +655,7 @@ void Renderer::draw(const Scene& scene, unsigned target_framebuffer) {
       const bool fades = glm::length(from_floor) > kFloorFadeFrom * kFloorHalfSize * size;
       const Program& fs = fades ? r.floor_shadow_fade : r.floor_shadow;
       GL_CHECK(glUseProgram(fs.id()));
-      GL_CHECK(glUniform1f(fs.uniform("u_fade_from"), kFloorFadeFrom));
+      if (fades) GL_CHECK(glUniform1f(fs.uniform("u_fade_from"), kFloorFadeFrom));
       GL_CHECK(
           glUniformMatrix4fv(fs.uniform("u_view_projection"), 1, GL_FALSE, glm::value_ptr(vpf)));
       GL_CHECK(glUniform2f(fs.uniform("u_center"), float(shadow.center.x), float(shadow.center.y)));
@@ -883,9 +893,7 @@ void Renderer::draw(const Scene& scene, unsigned target_framebuffer) {
     GL_CHECK(glBufferData(GL_ARRAY_BUFFER,
                           static_cast<GLsizeiptr>(r.composite_quads.size() * sizeof(float)),
                           r.composite_quads.data(), GL_STREAM_DRAW));
-    outside_cover([&] {
-      GL_CHECK(glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(r.composite_quads.size() / 2)));
-    });
+    GL_CHECK(glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(r.composite_quads.size() / 2)));
     GL_CHECK(glBindTexture(kind, 0));
   }
   GL_CHECK(glDisable(GL_BLEND));
