@@ -1,9 +1,10 @@
 cmake_minimum_required(VERSION 3.22)
 project(marionette VERSION 0.1.0 LANGUAGES C CXX)
 
-# Layers (arrows point one way):
-#   marionette_core (kinematics, solvers, files; no GL)  <-  render  <-  app / headless
-# A tool or test that needs only kinematics links marionette_core alone.
+# Layers, one folder and one library each, the arrows between them in cmake/layers.cmake (read by
+# the build and by the layering test): numerics <- kinematics <- motion, formats, view <- session;
+# media beside; render (GL) <- ui <- app (GLFW), headless (OSMesa); commandline <- cli on top.
+# A tool or test that needs only kinematics links marionette_kinematics alone.
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -21,6 +22,7 @@ option(MARIONETTE_BENCH "Build the benchmarks in bench/ (needs Google Benchmark 
 include(cmake/Warnings.cmake)
 include(cmake/Sanitizers.cmake)
 include(cmake/Fuzz.cmake)
+include(cmake/layers.cmake)
 
 find_package(glm QUIET)
 if(NOT glm_FOUND)
@@ -32,11 +34,15 @@ if(NOT glm_FOUND)
   set_target_properties(glm::glm PROPERTIES INTERFACE_INCLUDE_DIRECTORIES "${GLM_INCLUDE_DIR}")
 endif()
 
-add_subdirectory(src/core)
+# the layers without GL, lowest first
+foreach(_layer numerics kinematics motion formats view media session commandline)
+  add_subdirectory(src/${_layer})
+endforeach()
 # the graphics layers, each built when its libraries are there (cmake/Graphics.cmake says which)
 include(cmake/Graphics.cmake)
 if(MARIONETTE_HAVE_RENDER)
   add_subdirectory(src/render)
+  add_subdirectory(src/ui)
 endif()
 if(MARIONETTE_HAVE_HEADLESS)
   add_subdirectory(src/headless)

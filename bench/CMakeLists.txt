@@ -40,7 +40,8 @@ else()
 endif()
 
 target_include_directories(marionette_bench SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS})
-target_link_libraries(marionette_bench PRIVATE marionette_core benchmark::benchmark ${orocos_kdl_LIBRARIES}
+target_link_libraries(marionette_bench PRIVATE marionette_kinematics marionette_formats
+  marionette_numerics benchmark::benchmark ${orocos_kdl_LIBRARIES}
   Eigen3::Eigen marionette_warnings)
 target_compile_definitions(marionette_bench PRIVATE MARIONETTE_MODELS_DIR="${PROJECT_SOURCE_DIR}/models"
   # Debian's KDL is built for baseline x86-64 (16-byte Eigen alignment); match it (PLATFORM.md)
@@ -58,7 +59,8 @@ endif()
 # marionette_frame_bench: the window's whole frame (IK + draw at 800x600 on llvmpipe), headless
 if(TARGET marionette_headless)
   add_executable(marionette_frame_bench frame_bench.cpp)
-  target_link_libraries(marionette_frame_bench PRIVATE marionette_headless benchmark::benchmark
+  target_link_libraries(marionette_frame_bench PRIVATE marionette_headless marionette_render
+    marionette_ui marionette_session marionette_formats benchmark::benchmark
     marionette_warnings)
   target_compile_definitions(marionette_frame_bench PRIVATE
     MARIONETTE_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "marionette/model.hpp"
+#include "marionette/formats/model.hpp"
 
 namespace marionette::bench {
 

@@ -16,8 +16,8 @@
 #include <functional>
 #include <map>
 
-#include "marionette/dls.hpp"
-#include "marionette/model_file.hpp"
+#include "marionette/formats/model_file.hpp"
+#include "marionette/kinematics/dls.hpp"
 #include "peer.hpp"
 
 #ifndef MARIONETTE_MODELS_DIR

@@ -16,11 +16,11 @@
 #include <string>
 #include <vector>
 
-#include "marionette/model_file.hpp"
-#include "marionette/model_list.hpp"
-#include "marionette/pose.hpp"
-#include "marionette/posing_session.hpp"
-#include "offscreen.hpp"
+#include "marionette/formats/model_file.hpp"
+#include "marionette/formats/model_list.hpp"
+#include "marionette/headless/offscreen.hpp"
+#include "marionette/kinematics/pose.hpp"
+#include "marionette/session/posing_session.hpp"
 
 namespace marionette {
 namespace {
@@ -90,7 +90,7 @@ void frame(benchmark::State& state, const std::filesystem::path& model_path) {
     session.update(kFrameSeconds);
     const double ik = ms_since(t0);
     const Clock::time_point t1 = Clock::now();
-    Result<render::Image> image = (*renderer)->render(session, /*ui=*/true, stats);
+    Result<media::Image> image = (*renderer)->render(session, /*ui=*/true, stats);
     const double draw = ms_since(t1);
     if (!image) {
       state.SkipWithError(image.error().c_str());

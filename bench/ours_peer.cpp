@@ -1,5 +1,5 @@
 // Marionette itself behind the Peer interface: forward_kinematics, point_jacobian, DlsSolver.
-#include "marionette/dls.hpp"
+#include "marionette/kinematics/dls.hpp"
 #include "peer.hpp"
 
 namespace marionette::bench {

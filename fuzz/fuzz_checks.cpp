@@ -8,9 +8,9 @@
 #include <optional>
 #include <vector>
 
-#include "cli_values.hpp"
+#include "marionette/commandline/cli_values.hpp"
+#include "marionette/commandline/options.hpp"
 #include "marionette_all.hpp"  // every public header (generated): targets.def may name any parser
-#include "options.hpp"
 
 namespace marionette::fuzz {
 namespace {

@@ -14,7 +14,7 @@
 #include <string>
 #include <string_view>
 
-#include "marionette/result.hpp"
+#include "marionette/numerics/result.hpp"
 
 namespace marionette::fuzz {
 

@@ -1,4 +1,5 @@
-# Tests mirror the sources: tests/core/X_test.cpp tests src/core/X.cpp, tests/cli the commands.
+# Tests mirror the sources, a folder per layer: tests/LAYER/X_test.cpp tests src/LAYER/X.cpp. A
+# layer's tests include that layer and those it may use (cmake/layers.cmake), and tests/support.
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
@@ -12,7 +13,8 @@ target_compile_definitions(marionette_test_support PUBLIC
   MARIONETTE_EXE="$<TARGET_FILE:marionette>"
   MARIONETTE_MODELS_DIR="${PROJECT_SOURCE_DIR}/models"
   MARIONETTE_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
-target_link_libraries(marionette_test_support PUBLIC marionette_core GTest::gtest PRIVATE marionette_warnings)
+target_link_libraries(marionette_test_support PUBLIC marionette_formats marionette_kinematics
+  marionette_numerics GTest::gtest PRIVATE marionette_warnings)
 
 # marionette_add_test(NAME SOURCES... [LIBS ...]): one test binary, its cases discovered by CTest
 function(marionette_add_test name)
@@ -22,52 +24,63 @@ function(marionette_add_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${T_LABELS}")
 endfunction()
 
-marionette_add_test(core_tests LABELS core SOURCES
-  core/bone_geometry_test.cpp
-  core/balance_test.cpp
-  core/dls_test.cpp
-  core/end_effectors_test.cpp
-  core/file_io_test.cpp
-  core/forward_kinematics_test.cpp
-  core/jacobian_test.cpp
-  core/linalg_test.cpp
-  core/math_test.cpp
-  core/model_file_test.cpp
-  core/models_test.cpp
-  core/skeleton_test.cpp
-  core/solvers_test.cpp
-  core/svd_test.cpp
-  core/text_test.cpp
-  core/walk_test.cpp
-  core/urdf_import_test.cpp
+marionette_add_test(numerics_tests LABELS numerics LIBS marionette_numerics SOURCES
+  numerics/linalg_test.cpp
+  numerics/math_test.cpp
+  numerics/svd_test.cpp
 )
-# the camera, picking and the posing window's logic, all without a GL context
-marionette_add_test(core_view_tests LABELS core SOURCES
-  core/camera_test.cpp
-  core/model_list_test.cpp
-  core/picking_test.cpp
-  core/posing_session_animator_test.cpp
-  core/posing_session_test.cpp
-  core/posing_session_skin_test.cpp
-  core/skin_test.cpp
+marionette_add_test(kinematics_tests LABELS kinematics LIBS marionette_kinematics SOURCES
+  kinematics/balance_test.cpp
+  kinematics/dls_test.cpp
+  kinematics/end_effectors_test.cpp
+  kinematics/forward_kinematics_test.cpp
+  kinematics/jacobian_test.cpp
+  kinematics/skeleton_test.cpp
+  kinematics/solvers_test.cpp
 )
-# keyframe clips, their files, and BVH import / export
-marionette_add_test(core_animation_tests LABELS core SOURCES
-  core/bvh_test.cpp
-  core/clip_file_test.cpp
-  core/clip_test.cpp
-)
-# demo scripts (parser and runner, no GL) and the ffmpeg video encoder
-marionette_add_test(core_demo_tests LABELS core SOURCES
-  core/demo_runner_test.cpp
-  core/demo_script_test.cpp
-  core/video_encoder_test.cpp
-)
-target_compile_definitions(core_demo_tests PRIVATE MARIONETTE_DEMOS_DIR="${PROJECT_SOURCE_DIR}/demos")
 # its own binary: it replaces the global operator new to count allocations
-marionette_add_test(dls_alloc_test LABELS core SOURCES core/dls_alloc_test.cpp)
+marionette_add_test(dls_alloc_test LABELS kinematics LIBS marionette_kinematics SOURCES
+  kinematics/dls_alloc_test.cpp)
+marionette_add_test(motion_tests LABELS motion LIBS marionette_motion SOURCES
+  motion/clip_test.cpp
+  motion/skin_test.cpp
+  motion/walk_test.cpp
+)
+marionette_add_test(formats_tests LABELS formats LIBS marionette_formats SOURCES
+  formats/bone_geometry_test.cpp
+  formats/bvh_test.cpp
+  formats/clip_file_test.cpp
+  formats/file_io_test.cpp
+  formats/model_file_test.cpp
+  formats/model_list_test.cpp
+  formats/models_test.cpp
+  formats/text_test.cpp
+  formats/urdf_import_test.cpp
+)
+# the camera and picking, without a GL context
+marionette_add_test(view_tests LABELS view LIBS marionette_view SOURCES
+  view/camera_test.cpp
+  view/picking_test.cpp
+  view/skin_picking_test.cpp
+)
+# the posing window's logic without a window, demo scripts (parser and runner, no GL)
+marionette_add_test(session_tests LABELS session LIBS marionette_session SOURCES
+  session/demo_runner_test.cpp
+  session/demo_script_test.cpp
+  session/framing_test.cpp
+  session/posing_session_animator_test.cpp
+  session/posing_session_skin_test.cpp
+  session/posing_session_test.cpp
+)
+target_compile_definitions(session_tests PRIVATE MARIONETTE_DEMOS_DIR="${PROJECT_SOURCE_DIR}/demos")
+# PNG files, the chart rasteriser and the ffmpeg video encoder
+marionette_add_test(media_tests LABELS media LIBS marionette_media SOURCES
+  media/image_test.cpp
+  media/plot_test.cpp
+  media/video_encoder_test.cpp
+)
 
-marionette_add_test(cli_tests LABELS cli SOURCES
+marionette_add_test(cli_tests LABELS cli LIBS marionette_cli SOURCES
   cli/compare_command_test.cpp
   cli/damping_study_command_test.cpp
   cli/export_bvh_command_test.cpp
@@ -76,8 +89,6 @@ marionette_add_test(cli_tests LABELS cli SOURCES
   cli/solve_solver_test.cpp
 )
 add_dependencies(cli_tests marionette)
-# compare's chart rasteriser, linked in directly
-marionette_add_test(cli_plot_tests LABELS cli SOURCES cli/plot_test.cpp LIBS marionette_cli)
 
 # The graphics layers' tests, when those layers were built (cmake/Graphics.cmake). Mesa, X11 and
 # GLFW keep some allocations to process exit: LeakSanitizer is told to ignore those libraries
@@ -97,28 +108,32 @@ function(marionette_add_gl_test name)
   add_dependencies(${name} marionette)
 endfunction()
 if(TARGET marionette_render)
+  # the primitive meshes (no context needed); mesh.hpp is the layer's own private header
   marionette_add_gl_test(render_tests LABELS render LIBS marionette_render SOURCES
-    render/image_test.cpp
     render/mesh_test.cpp
   )
+  target_include_directories(render_tests PRIVATE ${MARIONETTE_RENDER_PRIVATE_DIR})
 endif()
 if(TARGET marionette_headless)
-  marionette_add_gl_test(headless_tests LABELS render LIBS marionette_headless SOURCES
+  marionette_add_gl_test(headless_tests LABELS render LIBS marionette_headless marionette_render
+    marionette_ui marionette_session marionette_view marionette_media SOURCES
+    headless/golden_test.cpp
     headless/record_command_test.cpp
     headless/render_command_test.cpp
-    render/golden_test.cpp
-    render/renderer_test.cpp
+    headless/renderer_test.cpp
   )
+  target_include_directories(headless_tests PRIVATE ${MARIONETTE_RENDER_PRIVATE_DIR})
   # the skin's shader against the CPU reference: its own process, its own OSMesa context
-  marionette_add_gl_test(skin_gpu_tests LABELS render LIBS marionette_headless SOURCES
-    render/skin_gpu_test.cpp)
+  marionette_add_gl_test(skin_gpu_tests LABELS render LIBS marionette_headless marionette_render
+    marionette_session marionette_motion SOURCES headless/skin_gpu_test.cpp)
+  target_include_directories(skin_gpu_tests PRIVATE ${MARIONETTE_RENDER_PRIVATE_DIR})
 endif()
 if(TARGET marionette_app)
   marionette_add_gl_test(app_tests LABELS app LIBS marionette_app SOURCES app/frame_stats_test.cpp
   app/frame_schedule_test.cpp)
   # real windows under Xvfb: one at a time
-  marionette_add_gl_test(window_e2e_tests LABELS app LOCK xvfb LIBS marionette_render SOURCES
-    app/window_e2e_test.cpp app/window_skin_e2e_test.cpp)
+  marionette_add_gl_test(window_e2e_tests LABELS app LOCK xvfb LIBS marionette_session
+    marionette_media marionette_view marionette_motion SOURCES app/window_e2e_test.cpp app/window_skin_e2e_test.cpp)
 endif()
 
 # formatting is part of the suite, so CI checks it
@@ -146,7 +161,7 @@ add_executable(reliability_tests
   reliability/saving_test.cpp
 )
 target_link_libraries(reliability_tests PRIVATE marionette_test_support marionette_fuzz_checks
-                      GTest::gtest_main marionette_warnings)
+                      marionette_session GTest::gtest_main marionette_warnings)
 target_compile_definitions(reliability_tests PRIVATE MARIONETTE_FUZZ_DIR="${PROJECT_SOURCE_DIR}/fuzz"
                            $<$<TARGET_EXISTS:marionette_headless>:MARIONETTE_HAVE_HEADLESS>)
 add_dependencies(reliability_tests marionette)
@@ -158,7 +173,7 @@ gtest_discover_tests(reliability_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS re
 #   MARIONETTE_SOAK_STEPS=1000000 build-rel/tests/solver_soak_test
 set(MARIONETTE_SOAK_STEPS 20000 CACHE STRING "DLS steps per model in the CTest solver soak")
 add_executable(solver_soak_test reliability/solver_soak_test.cpp)
-target_link_libraries(solver_soak_test PRIVATE marionette_test_support GTest::gtest_main
-                      marionette_warnings)
+target_link_libraries(solver_soak_test PRIVATE marionette_test_support marionette_kinematics
+                      GTest::gtest_main marionette_warnings)
 gtest_discover_tests(solver_soak_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS soak
   ENVIRONMENT "MARIONETTE_SOAK_STEPS=${MARIONETTE_SOAK_STEPS}")

@@ -1,4 +1,4 @@
-#include "frame_schedule.hpp"
+#include "marionette/app/frame_schedule.hpp"
 
 namespace marionette::app {
 

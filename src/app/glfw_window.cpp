@@ -1,4 +1,4 @@
-#include "glfw_window.hpp"
+#include "marionette/app/glfw_window.hpp"
 
 // glad before GLFW, so GLFW does not pull in the system GL header
 #include <glad/gl.h>

@@ -12,20 +12,22 @@
 #include <ostream>
 #include <thread>
 
-#include "command.hpp"
-#include "frame_schedule.hpp"
-#include "frame_stats.hpp"
-#include "gl.hpp"
-#include "glfw_window.hpp"
-#include "image.hpp"
-#include "imgui_setup.hpp"
-#include "marionette/file_io.hpp"
-#include "marionette/json_writer.hpp"
-#include "marionette/text.hpp"
-#include "marionette/video_encoder.hpp"
-#include "panel.hpp"
-#include "renderer.hpp"
-#include "session_args.hpp"
+#include "marionette/app/frame_schedule.hpp"
+#include "marionette/app/frame_stats.hpp"
+#include "marionette/app/glfw_window.hpp"
+#include "marionette/commandline/command.hpp"
+#include "marionette/commandline/session_args.hpp"
+#include "marionette/formats/file_io.hpp"
+#include "marionette/formats/json_writer.hpp"
+#include "marionette/formats/text.hpp"
+#include "marionette/media/image.hpp"
+#include "marionette/media/video_encoder.hpp"
+#include "marionette/render/framebuffer.hpp"
+#include "marionette/render/gl_status.hpp"
+#include "marionette/render/imgui_setup.hpp"
+#include "marionette/render/renderer.hpp"
+#include "marionette/ui/panel.hpp"
+#include "marionette/ui/scene_of.hpp"
 
 namespace marionette::cli {
 
@@ -65,7 +67,7 @@ class WindowRecorder {
     }
     if (!started_) start(session, width, height);
     if (!session.recording()) return;
-    const render::Image image = render::read_framebuffer(width, height);
+    const media::Image image = render::read_framebuffer(width, height);
     if (video_) {
       // the video keeps its first size: a resized window's frames are cropped or padded
       std::vector<std::uint8_t>& rgb = scratch_;
@@ -84,7 +86,7 @@ class WindowRecorder {
       session.next_frame_path();  // counts the frame
       return;
     }
-    Result<void> written = render::write_png(image, session.next_frame_path());
+    Result<void> written = media::write_png(image, session.next_frame_path());
     if (!written) {
       session.recording_failed(written.error());
       started_ = false;
@@ -404,7 +406,7 @@ int run(const ParsedArgs& args, std::ostream&, std::ostream& err) {
 
   app::FrameStats stats;
   WindowRecorder recorder;
-  std::optional<render::Image> last_frame;
+  std::optional<media::Image> last_frame;
   const std::optional<std::string> screenshot = args.get("screenshot-out");
   double last = glfwGetTime();
   app::FrameSchedule schedule(max_fps, last);
@@ -468,7 +470,7 @@ int run(const ParsedArgs& args, std::ostream&, std::ostream& err) {
     write_state(*path, session, stats, window->renderer_name(), renderer->samples(), err);
   int status = kExitOk;
   if (screenshot && last_frame) {
-    Result<void> written = render::write_png(*last_frame, *screenshot);
+    Result<void> written = media::write_png(*last_frame, *screenshot);
     if (!written) {
       err << "marionette: " << written.error() << '\n';
       status = kExitFailure;

@@ -27,11 +27,11 @@
 #include <ostream>
 #include <random>
 
-#include "cli_values.hpp"
-#include "command.hpp"
-#include "marionette/solvers.hpp"
-#include "marionette/text.hpp"
-#include "plot.hpp"
+#include "marionette/commandline/cli_values.hpp"
+#include "marionette/commandline/command.hpp"
+#include "marionette/formats/text.hpp"
+#include "marionette/kinematics/solvers.hpp"
+#include "marionette/media/plot.hpp"
 #include "target_paths.hpp"
 
 namespace marionette::cli {

@@ -30,13 +30,13 @@
 #include <fstream>
 #include <ostream>
 
-#include "cli_values.hpp"
-#include "command.hpp"
-#include "marionette/dls.hpp"
-#include "marionette/model_list.hpp"
-#include "marionette/posing_session.hpp"
-#include "marionette/text.hpp"
-#include "plot.hpp"
+#include "marionette/commandline/cli_values.hpp"
+#include "marionette/commandline/command.hpp"
+#include "marionette/formats/model_list.hpp"
+#include "marionette/formats/text.hpp"
+#include "marionette/kinematics/dls.hpp"
+#include "marionette/media/plot.hpp"
+#include "marionette/session/posing_session.hpp"
 #include "target_paths.hpp"
 
 namespace marionette::cli {

@@ -1,12 +1,12 @@
 // marionette export-bvh: a model and a clip played on it, written as a BVH file.
 #include <ostream>
 
-#include "cli_values.hpp"
-#include "command.hpp"
-#include "marionette/bvh.hpp"
-#include "marionette/clip_file.hpp"
-#include "marionette/file_io.hpp"
-#include "marionette/text.hpp"
+#include "marionette/commandline/cli_values.hpp"
+#include "marionette/commandline/command.hpp"
+#include "marionette/formats/bvh.hpp"
+#include "marionette/formats/clip_file.hpp"
+#include "marionette/formats/file_io.hpp"
+#include "marionette/formats/text.hpp"
 
 namespace marionette::cli {
 namespace {

@@ -2,11 +2,11 @@
 #include <cstdio>
 #include <ostream>
 
-#include "cli_values.hpp"
-#include "command.hpp"
-#include "marionette/json_writer.hpp"
-#include "marionette/pose.hpp"
-#include "marionette/text.hpp"
+#include "marionette/commandline/cli_values.hpp"
+#include "marionette/commandline/command.hpp"
+#include "marionette/formats/json_writer.hpp"
+#include "marionette/formats/text.hpp"
+#include "marionette/kinematics/pose.hpp"
 
 namespace marionette::cli {
 namespace {

@@ -15,11 +15,11 @@
 
 #include <unistd.h>
 
-#include "cli_values.hpp"
-#include "command.hpp"
-#include "marionette/dls.hpp"
-#include "marionette/json_writer.hpp"
-#include "marionette/text.hpp"
+#include "marionette/commandline/cli_values.hpp"
+#include "marionette/commandline/command.hpp"
+#include "marionette/formats/json_writer.hpp"
+#include "marionette/formats/text.hpp"
+#include "marionette/kinematics/dls.hpp"
 
 namespace marionette::cli {
 namespace {

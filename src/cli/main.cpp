@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "command.hpp"
+#include "marionette/commandline/command.hpp"
 
 namespace marionette::cli {
 

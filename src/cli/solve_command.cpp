@@ -3,12 +3,12 @@
 #include <cstdio>
 #include <ostream>
 
-#include "cli_values.hpp"
-#include "command.hpp"
-#include "marionette/dls.hpp"
-#include "marionette/json_writer.hpp"
-#include "marionette/solvers.hpp"
-#include "marionette/text.hpp"
+#include "marionette/commandline/cli_values.hpp"
+#include "marionette/commandline/command.hpp"
+#include "marionette/formats/json_writer.hpp"
+#include "marionette/formats/text.hpp"
+#include "marionette/kinematics/dls.hpp"
+#include "marionette/kinematics/solvers.hpp"
 
 namespace marionette::cli {
 namespace {

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "marionette/svd.hpp"
+#include "marionette/numerics/svd.hpp"
 
 namespace marionette::cli {
 namespace {

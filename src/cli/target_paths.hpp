@@ -16,11 +16,13 @@
 #include <string>
 #include <vector>
 
-#include "marionette/end_effectors.hpp"
-#include "marionette/pose.hpp"
-#include "plot.hpp"
+#include "marionette/kinematics/end_effectors.hpp"
+#include "marionette/kinematics/pose.hpp"
+#include "marionette/media/plot.hpp"
 
 namespace marionette::cli {
+
+namespace plot = media::plot;
 
 constexpr double kFrameTime = 1.0 / 60.0;  // seconds of target motion per frame
 constexpr unsigned kSeed = 20050701;       // every random draw of the protocols starts here

@@ -1,11 +1,11 @@
-#include "demo.hpp"
+#include "marionette/headless/demo.hpp"
 
 #include <ostream>
 #include <sstream>
 
-#include "command.hpp"
-#include "record.hpp"
-#include "session_args.hpp"
+#include "marionette/commandline/command.hpp"
+#include "marionette/commandline/session_args.hpp"
+#include "marionette/headless/record.hpp"
 
 namespace marionette::cli {
 namespace {

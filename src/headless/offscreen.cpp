@@ -1,9 +1,11 @@
-#include "offscreen.hpp"
+#include "marionette/headless/offscreen.hpp"
 
 #include <cfloat>
 
-#include "gl.hpp"
-#include "imgui_setup.hpp"
+#include "marionette/render/framebuffer.hpp"
+#include "marionette/render/gl_status.hpp"
+#include "marionette/render/imgui_setup.hpp"
+#include "marionette/ui/scene_of.hpp"
 
 namespace marionette::headless {
 namespace {
@@ -40,16 +42,16 @@ Result<void> OffscreenRenderer::fit(const Viewport& v) {
   return context_->resize(v.width, v.height);
 }
 
-Result<render::Image> OffscreenRenderer::render_scene(const render::Scene& scene) {
+Result<media::Image> OffscreenRenderer::render_scene(const render::Scene& scene) {
   Result<void> fitted = fit(scene.viewport);
   if (!fitted) return make_error(fitted.error());
   renderer_->draw(scene, 0);
-  GL_CHECK(glFinish());
+  render::finish_drawing();
   return render::read_framebuffer(scene.viewport.width, scene.viewport.height);
 }
 
-Result<render::Image> OffscreenRenderer::render(PosingSession& session, bool ui,
-                                                const render::PanelStats& stats) {
+Result<media::Image> OffscreenRenderer::render(PosingSession& session, bool ui,
+                                               const render::PanelStats& stats) {
   const Viewport& v = session.viewport();
   Result<void> fitted = fit(v);
   if (!fitted) return make_error(fitted.error());
@@ -81,7 +83,7 @@ Result<render::Image> OffscreenRenderer::render(PosingSession& session, bool ui,
     renderer_->draw(scene, 0);
     render::draw_imgui_gl(panel);
   }
-  GL_CHECK(glFinish());
+  render::finish_drawing();
   return render::read_framebuffer(v.width, v.height);
 }
 

@@ -1,4 +1,4 @@
-#include "osmesa_context.hpp"
+#include "marionette/headless/osmesa_context.hpp"
 
 // glad first: it stands in for GL/gl.h, which osmesa.h would otherwise include
 #include <glad/gl.h>

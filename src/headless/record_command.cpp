@@ -8,15 +8,15 @@
 #include <iostream>
 #include <sstream>
 
-#include "cli_values.hpp"
-#include "command.hpp"
-#include "gl.hpp"
-#include "marionette/demo_runner.hpp"
-#include "marionette/text.hpp"
-#include "marionette/video_encoder.hpp"
-#include "offscreen.hpp"
-#include "record.hpp"
-#include "session_args.hpp"
+#include "marionette/commandline/cli_values.hpp"
+#include "marionette/commandline/command.hpp"
+#include "marionette/commandline/session_args.hpp"
+#include "marionette/formats/text.hpp"
+#include "marionette/headless/offscreen.hpp"
+#include "marionette/headless/record.hpp"
+#include "marionette/media/video_encoder.hpp"
+#include "marionette/render/gl_status.hpp"
+#include "marionette/session/demo_runner.hpp"
 
 namespace marionette::cli {
 namespace {
@@ -221,14 +221,14 @@ int record(const RecordJob& job, PosingSession& session, std::ostream& out, std:
     } else {
       session.set_playhead(clip_start + static_cast<double>(k) / job.fps);
     }
-    Result<render::Image> image = (*renderer)->render(session, job.ui);
+    Result<media::Image> image = (*renderer)->render(session, job.ui);
     if (!image) {
       progress.interrupt();
       err << prefix << image.error() << '\n';
       return kExitFailure;
     }
     if (job.frames) {
-      Result<void> written = render::write_png(*image, *job.frames / frame_file_name(k + 1));
+      Result<void> written = media::write_png(*image, *job.frames / frame_file_name(k + 1));
       if (!written) {
         progress.interrupt();
         err << prefix << written.error() << '\n';

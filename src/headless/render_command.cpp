@@ -1,11 +1,11 @@
 // marionette render: one frame of a character, drawn as the posing window would draw it, to PNG.
 #include <ostream>
 
-#include "command.hpp"
-#include "gl.hpp"
-#include "marionette/skin.hpp"
-#include "offscreen.hpp"
-#include "session_args.hpp"
+#include "marionette/commandline/command.hpp"
+#include "marionette/commandline/session_args.hpp"
+#include "marionette/headless/offscreen.hpp"
+#include "marionette/motion/skin.hpp"
+#include "marionette/render/gl_status.hpp"
 
 namespace marionette::cli {
 namespace {
@@ -24,13 +24,13 @@ int run(const ParsedArgs& args, std::ostream& out, std::ostream& err) {
     err << "marionette render: " << renderer.error() << '\n';
     return kExitFailure;
   }
-  Result<render::Image> image = (*renderer)->render(*session, args.has("ui"));
+  Result<media::Image> image = (*renderer)->render(*session, args.has("ui"));
   if (!image) {
     err << "marionette render: " << image.error() << '\n';
     return kExitFailure;
   }
   const std::string path = *args.get("out");
-  Result<void> written = render::write_png(*image, path);
+  Result<void> written = media::write_png(*image, path);
   if (!written) {
     err << "marionette render: " << written.error() << '\n';
     return kExitFailure;

@@ -1,5 +1,6 @@
-# marionette_render: OpenGL 3.3 core drawing of a posed character, and the Dear ImGui panel.
-# No GLFW, no OSMesa: the app and headless layers make a context current and call it.
+# render: OpenGL 3.3 core drawing of a scene description (poses, shapes, markers, skin), and Dear
+# ImGui's draw data. No GLFW, no OSMesa, no session: app and headless make a context current, build
+# a Scene and call it.
 
 # the shaders, embedded at build time (see shader_sources.hpp for why)
 file(GLOB marionette_shader_files CONFIGURE_DEPENDS
@@ -21,23 +22,24 @@ target_compile_definitions(marionette_imgui_gl PRIVATE IMGUI_IMPL_OPENGL_LOADER_
 target_include_directories(marionette_imgui_gl PRIVATE ${IMGUI_INCLUDEDIR}/backends)
 target_link_libraries(marionette_imgui_gl PUBLIC marionette_glad PkgConfig::IMGUI)
 
-add_library(marionette_render STATIC
+marionette_add_layer(render
+  framebuffer.cpp
   gl.cpp
-  image.cpp
   imgui_setup.cpp
   mesh.cpp
-  panel.cpp
   renderer.cpp
-  shape_batch.cpp
   shader.cpp
+  shape_batch.cpp
   skin_gpu.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/shader_sources.cpp
 )
-target_include_directories(marionette_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
-  ${IMGUI_INCLUDEDIR}/backends)
+# the private headers (gl.hpp, mesh.hpp, ...) are this folder's; tests of the layer reach them
+# through MARIONETTE_RENDER_PRIVATE_DIR
+target_include_directories(marionette_render PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
+  PUBLIC ${IMGUI_INCLUDEDIR}/backends)
+set(MARIONETTE_RENDER_PRIVATE_DIR ${CMAKE_CURRENT_SOURCE_DIR} CACHE INTERNAL "")
 # GL errors are checked (GL_CHECK, KHR_debug) in Debug and RelWithDebInfo builds
 target_compile_definitions(marionette_render PUBLIC
   $<$<CONFIG:Debug,RelWithDebInfo>:MARIONETTE_GL_CHECK>)
 target_link_libraries(marionette_render
-  PUBLIC marionette_core marionette_glad marionette_imgui_gl PkgConfig::IMGUI PkgConfig::STB
-  PRIVATE marionette_warnings)
+  PUBLIC marionette_glad marionette_imgui_gl PkgConfig::IMGUI)

@@ -74,4 +74,8 @@ void enable_gl_debug_output() {
 #endif
 }
 
+void finish_drawing() {
+  GL_CHECK(glFinish());
+}
+
 }  // namespace marionette::render

@@ -8,14 +8,12 @@
 
 #include <glad/gl.h>
 
+#include "marionette/render/gl_status.hpp"
+
 namespace marionette::render {
 
 // Reports and counts the GL errors pending after `call` (checked builds call this from GL_CHECK).
 void check_gl_error(const char* call, const char* file, int line);
-// GL errors seen so far in this process (always 0 in release builds, which do not look).
-int gl_error_count();
-// Turns on KHR_debug error reports for the current context, if it has KHR_debug (checked builds).
-void enable_gl_debug_output();
 // "GL_INVALID_ENUM" etc.
 const char* gl_error_name(GLenum error);
 

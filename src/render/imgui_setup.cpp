@@ -1,4 +1,4 @@
-#include "imgui_setup.hpp"
+#include "marionette/render/imgui_setup.hpp"
 
 #include <imgui_impl_opengl3.h>
 

@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "gl.hpp"
-#include "marionette/result.hpp"
+#include "marionette/numerics/result.hpp"
 
 namespace marionette::render {
 

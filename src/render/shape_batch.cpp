@@ -4,7 +4,7 @@
 #include <cmath>
 #include <cstddef>
 
-#include "marionette/skin.hpp"
+#include "marionette/motion/skin.hpp"
 
 namespace marionette::render {
 namespace {

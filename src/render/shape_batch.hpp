@@ -20,8 +20,8 @@
 #include <vector>
 
 #include "gl.hpp"
+#include "marionette/render/renderer.hpp"
 #include "mesh.hpp"
-#include "renderer.hpp"
 
 namespace marionette::render {
 

@@ -8,8 +8,8 @@
 #include <vector>
 
 #include "gl.hpp"
-#include "marionette/result.hpp"
-#include "marionette/skin.hpp"
+#include "marionette/motion/skin.hpp"
+#include "marionette/numerics/result.hpp"
 #include "shader.hpp"
 
 namespace marionette::render {

@@ -1,4 +1,4 @@
-#include "frame_stats.hpp"
+#include "marionette/app/frame_stats.hpp"
 
 #include <gtest/gtest.h>
 

@@ -6,12 +6,13 @@
 
 #include <fstream>
 
-#include "image.hpp"
 #include "json_reader.hpp"
-#include "marionette/clip_file.hpp"
-#include "marionette/file_io.hpp"
-#include "marionette/picking.hpp"
-#include "marionette/text.hpp"
+#include "marionette/formats/clip_file.hpp"
+#include "marionette/formats/file_io.hpp"
+#include "marionette/formats/text.hpp"
+#include "marionette/media/image.hpp"
+#include "marionette/session/framing.hpp"
+#include "marionette/view/picking.hpp"
 #include "run_command.hpp"
 #include "test_models.hpp"
 
@@ -196,14 +197,14 @@ TEST_F(WindowEndToEnd, NumberKeySpaceClickAndDragPosesTheChain) {
       " --mode ik --pin link10:" + vec(to_vec(pin["body_point"])) + "=" + vec(target) +
       " --camera " + cam + " --size 800x600 --ui --out " + rendered);
   ASSERT_EQ(rr.exit_code, 0) << rr.err;
-  Result<render::Image> from_render = render::read_png(rendered);
+  Result<media::Image> from_render = media::read_png(rendered);
   ASSERT_TRUE(from_render.ok()) << from_render.error();
   std::vector<std::string> shots = {shot};
   if (have_import) shots.push_back(xshot);
   for (const std::string& path : shots) {
-    Result<render::Image> from_window = render::read_png(path);
+    Result<media::Image> from_window = media::read_png(path);
     ASSERT_TRUE(from_window.ok()) << from_window.error();
-    const render::ImageDiff d = render::compare_images(*from_window, *from_render, kPixelThreshold);
+    const media::ImageDiff d = media::compare_images(*from_window, *from_render, kPixelThreshold);
     ASSERT_TRUE(d.same_size) << path << " is " << from_window->width << "x" << from_window->height;
     EXPECT_LE(d.fraction_over, kMaxDifferingFraction) << path << " vs " << rendered;
     EXPECT_LE(d.mean_abs, kMaxMeanDifference) << path << " vs " << rendered;

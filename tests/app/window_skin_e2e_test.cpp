@@ -7,8 +7,10 @@
 #include <fstream>
 
 #include "json_reader.hpp"
-#include "marionette/file_io.hpp"
-#include "marionette/skin.hpp"
+#include "marionette/formats/file_io.hpp"
+#include "marionette/motion/skin.hpp"
+#include "marionette/session/framing.hpp"
+#include "marionette/view/skin_picking.hpp"
 #include "run_command.hpp"
 #include "test_models.hpp"
 

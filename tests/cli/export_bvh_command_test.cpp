@@ -4,11 +4,11 @@
 
 #include <filesystem>
 
-#include "marionette/bvh.hpp"
-#include "marionette/clip_file.hpp"
-#include "marionette/file_io.hpp"
-#include "marionette/model_file.hpp"
-#include "marionette/pose.hpp"
+#include "marionette/formats/bvh.hpp"
+#include "marionette/formats/clip_file.hpp"
+#include "marionette/formats/file_io.hpp"
+#include "marionette/formats/model_file.hpp"
+#include "marionette/kinematics/pose.hpp"
 #include "run_command.hpp"
 
 namespace marionette {

@@ -6,9 +6,9 @@
 #include <fstream>
 #include <sstream>
 
-#include "image.hpp"
-#include "marionette/clip_file.hpp"
-#include "marionette/video_encoder.hpp"
+#include "marionette/formats/clip_file.hpp"
+#include "marionette/media/image.hpp"
+#include "marionette/media/video_encoder.hpp"
 #include "run_command.hpp"
 #include "test_models.hpp"
 
@@ -102,17 +102,17 @@ TEST_F(RecordCommand, TheSameDemoRecordedTwiceGivesTheSameFrames) {
     EXPECT_EQ(names_in(out(run)).size(), static_cast<std::size_t>(kShortFrames));
   }
   for (const char* frame : {"frame_000001.png", "frame_000006.png", "frame_000011.png"}) {
-    const Result<render::Image> a = render::read_png(out("a") + "/" + frame);
-    const Result<render::Image> b = render::read_png(out("b") + "/" + frame);
+    const Result<media::Image> a = media::read_png(out("a") + "/" + frame);
+    const Result<media::Image> b = media::read_png(out("b") + "/" + frame);
     ASSERT_TRUE(a.ok() && b.ok()) << frame;
     EXPECT_EQ(a->width, 160);
     EXPECT_EQ(a->rgb, b->rgb) << frame;
   }
   // and the drag shows: the first and last frames differ
-  const Result<render::Image> first = render::read_png(out("a") + "/frame_000001.png");
-  const Result<render::Image> last = render::read_png(out("a") + "/frame_000011.png");
+  const Result<media::Image> first = media::read_png(out("a") + "/frame_000001.png");
+  const Result<media::Image> last = media::read_png(out("a") + "/frame_000011.png");
   ASSERT_TRUE(first.ok() && last.ok());
-  EXPECT_GT(render::compare_images(*first, *last, 16).fraction_over, 0.001);
+  EXPECT_GT(media::compare_images(*first, *last, 16).fraction_over, 0.001);
 }
 
 TEST_F(RecordCommand, WithoutFfmpegTheFramesAreWrittenAndTheVideoIsOneLine) {
@@ -242,10 +242,10 @@ TEST_F(RecordCommand, PlaysAClipFrameByFrame) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("wrote 6 frames (96x64) to " + out("f")), std::string::npos) << r.out;
   ASSERT_EQ(names_in(out("f")).size(), 6u);
-  const Result<render::Image> first = render::read_png(out("f/frame_000001.png"));
-  const Result<render::Image> last = render::read_png(out("f/frame_000006.png"));
+  const Result<media::Image> first = media::read_png(out("f/frame_000001.png"));
+  const Result<media::Image> last = media::read_png(out("f/frame_000006.png"));
   ASSERT_TRUE(first.ok() && last.ok());
-  EXPECT_GT(render::compare_images(*first, *last, 16).fraction_over, 0.001);
+  EXPECT_GT(media::compare_images(*first, *last, 16).fraction_over, 0.001);
 }
 
 TEST_F(RecordCommand, OnATerminalTheProgressLineIsUpdatedInPlace) {

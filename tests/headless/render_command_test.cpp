@@ -1,8 +1,8 @@
 // marionette render, demo, and the no-display fallback, run as a user would.
 #include <gtest/gtest.h>
 
-#include "image.hpp"
-#include "marionette/video_encoder.hpp"
+#include "marionette/media/image.hpp"
+#include "marionette/media/video_encoder.hpp"
 #include "run_command.hpp"
 
 namespace marionette {
@@ -25,7 +25,7 @@ TEST_F(RenderCommand, WritesAPngOfTheGivenSize) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(r.err, "");
   EXPECT_NE(r.out.find("wrote " + out("a.png") + " (320x200, "), std::string::npos) << r.out;
-  const Result<render::Image> image = render::read_png(out("a.png"));
+  const Result<media::Image> image = media::read_png(out("a.png"));
   ASSERT_TRUE(image.ok()) << image.error();
   EXPECT_EQ(image->width, 320);
   EXPECT_EQ(image->height, 200);
@@ -39,18 +39,18 @@ TEST_F(RenderCommand, PoseCameraPinsAndPanelChangeTheImage) {
   ASSERT_EQ(run_command(base + "--pin link10:0,0,0.2=0.5,0,2 --out " + out("pin.png")).exit_code,
             0);
   ASSERT_EQ(run_command(base + "--ui --out " + out("ui.png")).exit_code, 0);
-  const Result<render::Image> rest = render::read_png(out("rest.png"));
+  const Result<media::Image> rest = media::read_png(out("rest.png"));
   ASSERT_TRUE(rest.ok());
   for (const char* name : {"q.png", "cam.png", "pin.png", "ui.png"}) {
-    const Result<render::Image> other = render::read_png(out(name));
+    const Result<media::Image> other = media::read_png(out(name));
     ASSERT_TRUE(other.ok()) << name;
-    EXPECT_GT(render::compare_images(*rest, *other, 16).fraction_over, 0.001) << name;
+    EXPECT_GT(media::compare_images(*rest, *other, 16).fraction_over, 0.001) << name;
   }
   // and the same command twice draws the same pixels
   ASSERT_EQ(run_command(base + "--out " + out("again.png")).exit_code, 0);
-  const Result<render::Image> again = render::read_png(out("again.png"));
+  const Result<media::Image> again = media::read_png(out("again.png"));
   ASSERT_TRUE(again.ok());
-  EXPECT_EQ(render::compare_images(*rest, *again, 0).max_abs, 0);
+  EXPECT_EQ(media::compare_images(*rest, *again, 0).max_abs, 0);
 }
 
 TEST_F(RenderCommand, BadInputExitsTwoWithOneLine) {

@@ -8,9 +8,9 @@
 #include <fstream>
 
 #include "bad_inputs.hpp"
-#include "marionette/clip_file.hpp"
-#include "marionette/model_file.hpp"
-#include "marionette/posing_session.hpp"
+#include "marionette/formats/clip_file.hpp"
+#include "marionette/formats/model_file.hpp"
+#include "marionette/session/posing_session.hpp"
 #include "run_command.hpp"
 #include "test_models.hpp"
 

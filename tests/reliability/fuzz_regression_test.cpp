@@ -9,7 +9,7 @@
 #include <sstream>
 
 #include "fuzz_checks.hpp"
-#include "marionette/file_io.hpp"
+#include "marionette/formats/file_io.hpp"
 #include "run_command.hpp"
 
 namespace marionette {

@@ -17,11 +17,11 @@
 #include <fstream>
 #include <functional>
 
-#include "marionette/bvh.hpp"
-#include "marionette/clip_file.hpp"
-#include "marionette/file_io.hpp"
-#include "marionette/model_file.hpp"
-#include "marionette/pose.hpp"
+#include "marionette/formats/bvh.hpp"
+#include "marionette/formats/clip_file.hpp"
+#include "marionette/formats/file_io.hpp"
+#include "marionette/formats/model_file.hpp"
+#include "marionette/kinematics/pose.hpp"
 #include "run_command.hpp"
 #include "test_models.hpp"
 

@@ -28,8 +28,8 @@
 #include <cstdlib>
 #include <random>
 
-#include "marionette/dls.hpp"
-#include "marionette/pose.hpp"
+#include "marionette/kinematics/dls.hpp"
+#include "marionette/kinematics/pose.hpp"
 #include "test_models.hpp"
 
 namespace marionette {

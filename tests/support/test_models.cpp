@@ -6,7 +6,8 @@
 #include <cstdlib>
 #include <filesystem>
 
-#include "marionette/model_file.hpp"
+#include "marionette/formats/model_file.hpp"
+#include "marionette/formats/model_list.hpp"
 #include "run_command.hpp"
 
 namespace marionette::test {
@@ -27,6 +28,20 @@ Model load_bundled(const std::string& file_name) {
     std::abort();
   }
   return std::move(m).value();
+}
+
+std::vector<std::string> bundled_list_files() {
+  std::vector<std::string> files;
+  const Result<ModelList> list = load_model_list(models_dir() + "/bundled.list");
+  if (list)
+    for (const ModelListEntry& e : list->entries) files.push_back(e.file);
+  return files;
+}
+
+std::vector<double> animated_q(const Model& model, double seconds) {
+  std::vector<double> q;
+  sample_model_motion(model, seconds, q);
+  return q;
 }
 
 namespace {

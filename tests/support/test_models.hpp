@@ -5,17 +5,23 @@
 #include <string>
 #include <vector>
 
-#include "marionette/model.hpp"
-#include "marionette/pose.hpp"
+#include "marionette/formats/model.hpp"
+#include "marionette/kinematics/pose.hpp"
 
 namespace marionette::test {
 
 // Every models/*.model and models/*.urdf file, sorted by name.
 std::vector<std::string> bundled_model_paths();
 
+// The files of models/bundled.list (the number keys' characters), in key order.
+std::vector<std::string> bundled_list_files();
+
 // Loads a bundled model by file name ("arm2.model", "panda_like.urdf"); aborts the test binary if
 // it fails to load.
 Model load_bundled(const std::string& file_name);
+
+// q of the model's forward-kinematics motion at `seconds` (its clip, or its sine animation).
+std::vector<double> animated_q(const Model& model, double seconds);
 
 // A spatial chain of `links` joints of one type (revolute axes cycle x, y, z, and tilt), with a
 // capsule per link so every link has mass.

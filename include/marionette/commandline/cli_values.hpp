@@ -1,0 +1,34 @@
+// Parsing of the values the subcommands take (--q, --pin, --com-xy, ...) and model lookup.
+#pragma once
+
+#include <filesystem>
+#include <iosfwd>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "marionette/formats/model.hpp"
+#include "marionette/kinematics/constraints.hpp"
+#include "marionette/numerics/result.hpp"
+
+namespace marionette::cli {
+
+// Loads --model FILE. A bare name without a directory or extension ("arm2") that is not a file is
+// looked up as a bundled model, models/NAME.model (or .urdf, .bvh).
+Result<Model> load_model_arg(const std::string& value);
+
+// Prints the loader's one-line notes (e.g. meshes replaced by capsules) to err, each as
+// "marionette COMMAND: note: ...".
+void print_notes(const Model& model, std::ostream& err, std::string_view command);
+
+// The directory of the bundled models.
+std::filesystem::path bundled_models_dir();
+
+// "a,b,c" with exactly `count` numbers; `option` names the option in errors ("--q").
+Result<std::vector<double>> parse_exact_list(std::string_view text, std::size_t count,
+                                             std::string_view option, std::string_view what);
+
+// LINK:lx,ly,lz=wx,wy,wz (body-local point on LINK, world target).
+Result<Pin> parse_pin(std::string_view text, const Skeleton& skeleton);
+
+}  // namespace marionette::cli

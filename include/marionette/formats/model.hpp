@@ -1,0 +1,48 @@
+// Model: a skeleton plus what a character file says about using it (its FK animation, the
+// recommended damping), and where it came from.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "marionette/kinematics/skeleton.hpp"
+#include "marionette/motion/clip.hpp"
+
+namespace marionette {
+
+// One term of a joint-angle animation: q[dof] += offset + amplitude * sin(2 pi t / period + phase).
+struct SineTerm {
+  int dof = 0;
+  double offset = 0.0;
+  double amplitude = 0.0;  // radians, or metres for a translational DOF
+  double period = 1.0;     // seconds, > 0
+  double phase = 0.0;      // radians
+};
+
+struct Model {
+  explicit Model(Skeleton s) : skeleton(std::move(s)) {}
+
+  Skeleton skeleton;
+  std::vector<SineTerm> animation;   // the forward-kinematics demo; empty = stands still
+  double damping = kDefaultDamping;  // recommended delta for this character, length^2
+  std::string source;                // the file it was loaded from ("" if built in code)
+  std::vector<std::string> notes;    // one-line remarks from the loader (e.g. meshes replaced)
+  // A keyframed motion that came with the file (a BVH's MOTION; none for .model files). When set,
+  // the forward-kinematics demo plays it instead of `animation`: sample_model_motion() (below)
+  // picks whichever the model has. format_model() does not write it (clips have their own files).
+  std::optional<Clip> clip;
+
+  static constexpr double kDefaultDamping = 1e-3;
+};
+
+// q at time t (seconds) of the model's animation: the sum of its sine terms (0 where none),
+// clamped into the joint limits. q is resized to the DOF count.
+void sample_animation(const Model& model, double seconds, std::vector<double>& q);
+
+// The model's forward-kinematics motion at `seconds`: its clip if it carries one (Model::clip, e.g.
+// a BVH's MOTION, sampled with the clip's own end mode), else its sine animation
+// (sample_animation).
+void sample_model_motion(const Model& model, double seconds, std::vector<double>& q);
+
+}  // namespace marionette

@@ -1,0 +1,79 @@
+// IK constraints: position pins on body points, orientation pins on links, and optionally the
+// centre of mass's xy.
+//
+// Rows, in order: 3 per pin (x, y, z of target - current), 3 per orientation pin, then 2 for the
+// COM (x, y) when enabled. The error of a constraint is target minus current; its Jacobian row
+// block is d(current)/dq.
+//
+// An orientation pin's error is the rotation vector log(R_target R^T) (world frame, radians) times
+// its `length` (metres): the displacement that rotation gives a point `length` from the link's
+// origin. That puts its rows in the same units as the position rows, so one damping and one
+// tolerance serve both; its Jacobian rows are length * the angular Jacobian.
+#pragma once
+
+#include <vector>
+
+#include "marionette/kinematics/jacobian.hpp"
+
+namespace marionette {
+
+// Every constraint has a weight (> 0, default 1) that scales its rows in the least-squares
+// problem, so the solver minimises sum_c weight_c^2 |e_c|^2 (+ damping). Residuals and tolerances
+// are always of the unweighted errors.
+
+// Holds the world point p_body of `link` at `target`.
+struct Pin {
+  int link = 0;
+  Vec3 p_body{0.0};
+  Vec3 target{0.0};
+  double weight = 1.0;
+};
+
+// Holds the world orientation of `link` at `target` (world_from_body rotation).
+struct OrientationPin {
+  int link = 0;
+  Mat3 target{1.0};
+  double length = 0.0;  // metres per radian; 0 = 0.1 * skeleton.characteristic_length()
+  double weight = 1.0;
+};
+
+// Holds the whole-body centre of mass's floor projection (x, y) at (x, y).
+struct ComConstraint {
+  bool enabled = false;
+  double x = 0.0;
+  double y = 0.0;
+  double weight = 1.0;
+};
+
+struct Constraints {
+  std::vector<Pin> pins;
+  std::vector<OrientationPin> orientations;
+  ComConstraint com;
+
+  int rows() const {
+    return 3 * static_cast<int>(pins.size() + orientations.size()) + (com.enabled ? 2 : 0);
+  }
+  int constraint_count() const {
+    return static_cast<int>(pins.size() + orientations.size()) + (com.enabled ? 1 : 0);
+  }
+};
+
+// Writes rows() row weights (each constraint's weight on its rows); returns false if all are 1.
+bool constraint_row_weights(const Constraints& c, double* weights);
+
+// The length an orientation pin's rows are scaled by (its own, or the skeleton's default).
+double orientation_length(const Skeleton& skeleton, const OrientationPin& pin);
+
+// Writes rows() errors (target - current) and returns the largest Euclidean error of a single
+// constraint (as max_constraint_error). Needs forward kinematics done for the pose.
+double constraint_errors(const Skeleton& skeleton, const Pose& pose, const Constraints& c,
+                         double* errors);
+
+// Writes the rows() x N Jacobian (row-major). Needs forward kinematics done for the pose.
+void constraint_jacobian(const Skeleton& skeleton, const Pose& pose, const Constraints& c,
+                         ComScratch& scratch, double* jacobian);
+
+// The largest Euclidean error of a single constraint (a pin's 3 rows, the COM's 2 rows), metres.
+double max_constraint_error(const Constraints& c, const double* errors);
+
+}  // namespace marionette

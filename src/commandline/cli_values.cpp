@@ -1,0 +1,90 @@
+#include "marionette/commandline/cli_values.hpp"
+
+#include <unistd.h>
+
+#include <ostream>
+
+#include "marionette/formats/model_file.hpp"
+#include "marionette/formats/text.hpp"
+
+#ifndef MARIONETTE_MODELS_DIR
+#define MARIONETTE_MODELS_DIR "models"
+#endif
+
+namespace marionette::cli {
+
+std::filesystem::path bundled_models_dir() {
+  // next to the executable's build tree first (an installed or moved copy), then the source tree
+  std::error_code ec;
+  const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+  if (!ec) {
+    for (const auto& candidate :
+         {exe.parent_path() / "models", exe.parent_path().parent_path() / "models"})
+      if (std::filesystem::is_directory(candidate, ec)) return candidate;
+  }
+  return MARIONETTE_MODELS_DIR;
+}
+
+Result<Model> load_model_arg(const std::string& value) {
+  std::filesystem::path path(value);
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec) && !path.has_parent_path() && !path.has_extension()) {
+    for (const char* ext : {".model", ".urdf", ".bvh"}) {
+      const std::filesystem::path bundled = bundled_models_dir() / (value + ext);
+      if (std::filesystem::exists(bundled, ec)) {
+        path = bundled;
+        break;
+      }
+    }
+  }
+  return load_model(path);
+}
+
+void print_notes(const Model& model, std::ostream& err, std::string_view command) {
+  for (const std::string& note : model.notes)
+    err << "marionette " << command << ": note: " << note << '\n';
+}
+
+Result<std::vector<double>> parse_exact_list(std::string_view text, std::size_t count,
+                                             std::string_view option, std::string_view what) {
+  const auto values = parse_number_list(text, ',', /*angles=*/false);
+  if (!values)
+    return make_error(std::string(option) + ": expected comma-separated numbers, got " +
+                      marionette::quoted(text));
+  if (values->size() != count)
+    return make_error(std::string(option) + ": expected " + std::to_string(count) + " numbers (" +
+                      std::string(what) + "), got " + std::to_string(values->size()));
+  return *values;
+}
+
+Result<Pin> parse_pin(std::string_view text, const Skeleton& skeleton) {
+  const std::string shown(text);
+  const std::size_t colon = text.rfind(':');
+  const std::size_t eq = text.find('=', colon == std::string_view::npos ? 0 : colon);
+  if (colon == std::string_view::npos || eq == std::string_view::npos || colon == 0)
+    return make_error("--pin: expected LINK:lx,ly,lz=wx,wy,wz, got " + marionette::quoted(shown));
+  const std::string link(text.substr(0, colon));
+  Pin pin;
+  pin.link = skeleton.find_link(link);
+  if (pin.link < 0) {
+    std::string names;
+    for (int i = 0; i < skeleton.link_count() && i < 12; ++i)
+      names += (i ? ", " : "") + skeleton.link(i).name;
+    if (skeleton.link_count() > 12) names += ", ...";
+    return make_error("--pin: unknown link " + marionette::quoted(link) + " (links: " + names +
+                      ")");
+  }
+  const auto local = parse_number_list(text.substr(colon + 1, eq - colon - 1));
+  const auto target = parse_number_list(text.substr(eq + 1));
+  if (!local || local->size() != 3)
+    return make_error("--pin: expected 3 numbers lx,ly,lz after 'LINK:', got " +
+                      marionette::quoted(text.substr(colon + 1, eq - colon - 1)));
+  if (!target || target->size() != 3)
+    return make_error("--pin: expected 3 numbers wx,wy,wz after '=', got " +
+                      marionette::quoted(text.substr(eq + 1)));
+  pin.p_body = Vec3((*local)[0], (*local)[1], (*local)[2]);
+  pin.target = Vec3((*target)[0], (*target)[1], (*target)[2]);
+  return pin;
+}
+
+}  // namespace marionette::cli

@@ -1,0 +1,147 @@
+#include "marionette/commandline/session_args.hpp"
+
+#include <cmath>
+
+#include "marionette/commandline/cli_values.hpp"
+#include "marionette/formats/model_file.hpp"
+#include "marionette/formats/text.hpp"
+
+namespace marionette::cli {
+namespace {
+
+// The bundled list, or an empty one whose note says why it could not be read.
+ModelList bundled_list() {
+  Result<ModelList> list = load_model_list(bundled_models_dir() / "bundled.list");
+  if (list) return std::move(list).value();
+  ModelList empty;
+  empty.notes.push_back(list.error());
+  return empty;
+}
+
+Result<Model> initial_model(const ParsedArgs& args, const ModelList& list) {
+  if (const auto m = args.get("model")) return load_model_arg(*m);
+  if (list.entries.empty())
+    return make_error("no --model given and no bundled character in " +
+                      (bundled_models_dir() / "bundled.list").string());
+  return load_model(list.entries.front().path);
+}
+
+Result<void> apply_camera(std::string_view text, OrbitCamera& camera) {
+  const std::string shown(text);
+  std::vector<std::string> parts;
+  for (std::size_t pos = 0;;) {
+    const std::size_t comma = text.find(',', pos);
+    parts.emplace_back(text.substr(pos, comma == std::string_view::npos ? comma : comma - pos));
+    if (comma == std::string_view::npos) break;
+    pos = comma + 1;
+  }
+  const auto bad = [&] {
+    return make_error(
+        "--camera: expected yaw,pitch,distance or yaw,pitch,distance,tx,ty,tz "
+        "(angles in radians or with 'deg', distance > 0), got " +
+        marionette::quoted(shown));
+  };
+  if (parts.size() != 3 && parts.size() != 6) return bad();
+  const auto yaw = parse_angle(parts[0]), pitch = parse_angle(parts[1]);
+  const auto distance = parse_number(parts[2]);
+  if (!yaw || !pitch || !distance || !(*distance > 0.0)) return bad();
+  if (std::abs(*pitch) > OrbitCamera::kMaxPitch)
+    return make_error("--camera: pitch must be within +-89deg, got " +
+                      marionette::quoted(parts[1]));
+  camera.yaw = *yaw;
+  camera.pitch = *pitch;
+  camera.distance = *distance;
+  if (parts.size() == 6) {
+    const auto x = parse_number(parts[3]), y = parse_number(parts[4]), z = parse_number(parts[5]);
+    if (!x || !y || !z) return bad();
+    camera.target = {*x, *y, *z};
+  }
+  return {};
+}
+
+}  // namespace
+
+std::vector<OptionSpec> session_options(bool model_required) {
+  return {
+      {"model", "FILE",
+       model_required ? "model file (.model), or the name of a bundled model (arm2)"
+                      : "model file or bundled name (default: the character on key 1)",
+       false, model_required},
+      {"q", "a,b,...", "joint values in DOF order (default: the animation at --time)"},
+      {"time", "SECONDS", "forward-kinematics animation time (default 0)"},
+      {"pin", "LINK:lx,ly,lz=wx,wy,wz", "a pin: body point on LINK and its world target", true},
+      {"mode", "fk|ik", "forward or inverse kinematics (default: ik with pins, else fk)"},
+      {"camera", "yaw,pitch,distance[,tx,ty,tz]",
+       "orbit camera: angles in radians or with 'deg' (15deg), metres; target default: framed"},
+      {"size", "WxH", "image or window size in pixels (default 800x600)"},
+      {"com", "", "show the centre of mass"},
+      {"skin", "", "draw and pick the skinned mesh instead of the rigid links (S in the window)"},
+  };
+}
+
+Result<Viewport> parse_size(std::string_view text) {
+  const std::size_t x = text.find('x');
+  const auto bad = [&] {
+    return make_error("--size: expected WxH with each side " + std::to_string(kMinViewportSide) +
+                      ".." + std::to_string(kMaxViewportSide) + ", got " +
+                      marionette::quoted(text));
+  };
+  if (x == std::string_view::npos) return bad();
+  const auto w = parse_count(text.substr(0, x)), h = parse_count(text.substr(x + 1));
+  if (!w || !h || *w < kMinViewportSide || *h < kMinViewportSide || *w > kMaxViewportSide ||
+      *h > kMaxViewportSide)
+    return bad();
+  return Viewport{*w, *h};
+}
+
+Result<PosingSession> session_from_args(const ParsedArgs& args, const Viewport& default_size) {
+  Viewport viewport = default_size;
+  if (const auto size = args.get("size")) {
+    Result<Viewport> v = parse_size(*size);
+    if (!v) return make_error(v.error());
+    viewport = *v;
+  }
+  ModelList list = bundled_list();
+  Result<Model> model = initial_model(args, list);
+  if (!model) return make_error(model.error());
+  PosingSession session(std::move(model).value(), viewport);
+  session.set_model_list(std::move(list));
+  const Skeleton& s = session.skeleton();
+
+  PoseMode mode = args.has("pin") ? PoseMode::kInverse : PoseMode::kForward;
+  if (const auto m = args.get("mode")) {
+    if (!parse_pose_mode(*m, mode))
+      return make_error("--mode: expected 'fk' or 'ik', got " + marionette::quoted(*m));
+  }
+  if (const auto t = args.get("time")) {
+    const auto seconds = parse_number(*t);
+    if (!seconds)
+      return make_error("--time: expected a number of seconds, got " + marionette::quoted(*t));
+    session.set_animation_time(*seconds);
+  }
+  session.set_mode(mode);
+  if (const auto q = args.get("q")) {
+    Result<std::vector<double>> values = parse_exact_list(
+        *q, static_cast<std::size_t>(s.dof_count()), "--q", "the model's DOF count");
+    if (!values) return make_error(values.error());
+    Result<void> set = session.set_q(std::move(values).value());
+    if (!set) return make_error("--q: " + set.error());
+  }
+  for (const std::string& text : args.all("pin")) {
+    Result<Pin> pin = parse_pin(text, s);
+    if (!pin) return make_error(pin.error());
+    session.add_pin(*pin);
+  }
+  if (const auto c = args.get("camera")) {
+    Result<void> applied = apply_camera(*c, session.camera());
+    if (!applied) return make_error(applied.error());
+  }
+  session.set_show_com(args.has("com"));
+  if (args.has("skin")) {
+    Result<void> skin = session.set_skin_visible(true);
+    if (!skin) return make_error("--skin: " + skin.error());
+  }
+  return session;
+}
+
+}  // namespace marionette::cli

@@ -1,0 +1,26 @@
+# formats: text helpers, the JSON writer, file I/O, the Model, and every file Marionette reads or
+# writes about a character: .model, model lists, URDF, BVH, .clip, and the bone geometry importers
+# give the links.
+marionette_add_layer(formats
+  bone_geometry.cpp
+  bvh_export.cpp
+  bvh_import.cpp
+  clip_file.cpp
+  file_io.cpp
+  json_writer.cpp
+  model.cpp
+  model_file.cpp
+  model_list.cpp
+  text.cpp
+  urdf_import.cpp
+)
+
+# URDF import parses XML with tinyxml2 (Debian: libtinyxml2-dev)
+find_package(tinyxml2 QUIET CONFIG)
+if(TARGET tinyxml2::tinyxml2)
+  target_link_libraries(marionette_formats PRIVATE tinyxml2::tinyxml2)
+else()
+  find_package(PkgConfig REQUIRED)
+  pkg_check_modules(TINYXML2 REQUIRED IMPORTED_TARGET tinyxml2)
+  target_link_libraries(marionette_formats PRIVATE PkgConfig::TINYXML2)
+endif()

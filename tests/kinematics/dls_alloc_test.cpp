@@ -1,0 +1,54 @@
+// The IK step allocates nothing after its first call: counted by replacing global operator new.
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cstdlib>
+#include <new>
+
+#include "marionette/kinematics/dls.hpp"
+#include "test_models.hpp"
+
+// GCC cannot see that the replacement new and delete below are a matched pair.
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
+
+namespace {
+std::atomic<long> g_allocations{0};
+}
+
+void* operator new(std::size_t size) {
+  ++g_allocations;
+  if (void* p = std::malloc(size ? size : 1)) return p;
+  throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept {
+  std::free(p);
+}
+void operator delete(void* p, std::size_t) noexcept {
+  std::free(p);
+}
+
+namespace marionette {
+namespace {
+
+TEST(DlsAllocation, StepAllocatesNothingAfterWarmUp) {
+  for (const char* file : {"arm2.model", "chain10.model"}) {
+    const Model m = test::load_bundled(file);
+    const Skeleton& s = m.skeleton;
+    DlsSolver solver(s);
+    const int tip = s.link_count() - 1;
+    solver.constraints().pins.push_back({tip, {0, 0, 0}, {0.3, 0, 0.9}});
+    solver.constraints().pins.push_back({1, {0, 0, 0}, {0.0, 0, 0.5}});
+    solver.constraints().com = {true, 0.05, 0.0};
+    Pose pose(s);
+    solver.step(pose);  // warm-up sizes the workspace
+    const long before = g_allocations.load();
+    for (int i = 0; i < 100; ++i) {
+      solver.constraints().pins[0].target.x += 0.01;  // a drag
+      solver.step(pose);
+    }
+    EXPECT_EQ(g_allocations.load() - before, 0) << file;
+  }
+}
+
+}  // namespace
+}  // namespace marionette

@@ -1,0 +1,89 @@
+// Picking on the skinned surface: the finger under a ray, rigid nails in front, misses beside.
+#include "marionette/view/skin_picking.hpp"
+
+#include <gtest/gtest.h>
+
+#include <map>
+#include <memory>
+
+#include "test_models.hpp"
+
+namespace marionette {
+namespace {
+
+// The hand and its skin, made once per process (the hand's skin takes a moment).
+const Model& hand_model() {
+  static const Model hand = test::load_bundled("hand.model");
+  return hand;
+}
+const SkinMesh& skin_of(const std::string& file, const Skeleton& skeleton) {
+  static std::map<std::string, std::unique_ptr<SkinMesh>> cache;
+  auto& slot = cache[file];
+  if (!slot) {
+    Result<SkinMesh> made = make_skin(skeleton);
+    EXPECT_TRUE(made.ok()) << file << ": " << made.error();
+    slot = std::make_unique<SkinMesh>(made.ok() ? std::move(made).value() : SkinMesh{});
+  }
+  return *slot;
+}
+
+TEST(SkinPicking, PickingOnTheSkinReturnsTheFingerUnderTheRay) {
+  const Model& hand = hand_model();
+  const Skeleton& s = hand.skeleton;
+  const SkinMesh& skin = skin_of("hand.model", s);
+  Pose pose(s);
+  pose.q = test::animated_q(hand, 1.0);
+  forward_kinematics(s, pose);
+  std::vector<Rigid> bones;
+  skin_bone_transforms(s, pose, bones);
+  std::vector<Vec3> p, n;
+  skin_vertices(skin, bones, p, &n);
+  const Viewport viewport{800, 600};
+  OrbitCamera camera;
+  frame_bounds(camera, viewport, posed_bounds(s, pose));
+  // for each finger link: its most-owned vertex facing the camera, picked through its pixel
+  int checked = 0;
+  for (const char* name :
+       {"index_proximal", "index_middle_phalanx", "index_distal", "middle_proximal",
+        "middle_middle_phalanx", "ring_proximal", "little_proximal", "thumb_distal"}) {
+    const int link = s.find_link(name);
+    ASSERT_GE(link, 0) << name;
+    std::size_t best = skin.vertex_count();
+    for (std::size_t v = 0; v < skin.vertex_count(); ++v) {
+      if (skin.bones[v][0] != link || skin.weights[v][0] < 0.9) continue;
+      if (dot(n[v], glm::normalize(camera.eye() - p[v])) < 0.5) continue;
+      if (best == skin.vertex_count() || skin.weights[v][0] > skin.weights[best][0]) best = v;
+    }
+    if (best == skin.vertex_count()) continue;  // turned away at this pose
+    // aim at the middle of a triangle at that vertex (a ray through a vertex may slip between
+    // its triangles)
+    Vec3 aim(0.0);
+    for (std::size_t t = 0; t < skin.indices.size(); t += 3)
+      if (skin.indices[t] == best || skin.indices[t + 1] == best || skin.indices[t + 2] == best) {
+        aim = (p[skin.indices[t]] + p[skin.indices[t + 1]] + p[skin.indices[t + 2]]) / 3.0;
+        break;
+      }
+    const Ray ray{camera.eye(), glm::normalize(aim - camera.eye())};
+    const PickHit hit = pick_skin(skin, s, p, pose, ray);
+    ASSERT_TRUE(hit.hit()) << name;
+    // something in front: the skin of another part, or a rigid shape (nail) of another link
+    if (hit.shape < 0 && hit.distance < norm(aim - camera.eye()) - 1e-4) continue;
+    if (hit.shape >= 0 && hit.link != link) continue;
+    EXPECT_EQ(hit.link, link) << name << " picked as " << s.link(hit.link).name;
+    EXPECT_LT(norm(point_world(pose, hit.link, hit.p_body) - hit.p_world), 1e-12);
+    if (hit.shape >= 0) {
+      // a shape drawn rigidly (a nail) in front of the skin
+      EXPECT_TRUE(is_rigid_shape(skin, hit.link, hit.shape)) << name;
+    } else {
+      EXPECT_LT(norm(hit.p_world - aim), 1e-9);
+    }
+    ++checked;
+  }
+  EXPECT_GE(checked, 5);
+  // and a ray beside the hand misses
+  const Ray away{camera.eye(), glm::normalize(camera.right() * 2.0 + camera.forward())};
+  EXPECT_FALSE(pick_skin(skin, s, p, pose, away).hit());
+}
+
+}  // namespace
+}  // namespace marionette
