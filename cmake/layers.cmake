@@ -14,11 +14,11 @@ set(MARIONETTE_LAYER_TABLE
   "media       : formats numerics"
   "session     : view formats motion kinematics numerics"
   "render      : media view motion kinematics numerics"
-  "ui          : render session view formats motion kinematics numerics"
-  "commandline : session formats view kinematics numerics"
-  "app         : ui commandline render session media view formats kinematics numerics"
-  "headless    : ui commandline render session media view formats motion kinematics numerics"
-  "cli         : commandline media session formats view motion kinematics numerics"
+  "ui          : render session kinematics"
+  "commandline : session formats kinematics numerics"
+  "app         : commandline ui render media view formats numerics"
+  "headless    : commandline ui render session media formats motion numerics"
+  "cli         : commandline session media formats kinematics numerics"
 )
 
 # MARIONETTE_LAYERS (the names, in order) and MARIONETTE_USES_<layer> (what each may use).

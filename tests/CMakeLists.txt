@@ -24,6 +24,15 @@ function(marionette_add_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${T_LABELS}")
 endfunction()
 
+# the layering: includes against cmake/layers.cmake, the drawings in README.md and report.md
+marionette_add_test(architecture_tests LABELS architecture SOURCES
+  architecture/layering.cpp
+  architecture/layering_test.cpp
+)
+target_compile_definitions(architecture_tests PRIVATE MARIONETTE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+set_property(DIRECTORY ${PROJECT_SOURCE_DIR} APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
+             ${PROJECT_SOURCE_DIR}/cmake/layers.cmake)
+
 marionette_add_test(numerics_tests LABELS numerics LIBS marionette_numerics SOURCES
   numerics/linalg_test.cpp
   numerics/math_test.cpp
@@ -53,6 +62,7 @@ marionette_add_test(formats_tests LABELS formats LIBS marionette_formats SOURCES
   formats/file_io_test.cpp
   formats/model_file_test.cpp
   formats/model_list_test.cpp
+  formats/model_test.cpp
   formats/models_test.cpp
   formats/text_test.cpp
   formats/urdf_import_test.cpp

@@ -5,7 +5,6 @@
 #include <cmath>
 #include <random>
 
-#include "marionette/formats/model_file.hpp"
 #include "test_models.hpp"
 
 namespace marionette {
@@ -209,16 +208,26 @@ TEST(Dls, WeightsSplitAMoveInTheInverseRatio) {
   // it (the assignment's |W dtheta|) gives dtheta_1 / dtheta_2 = w_2 / w_1 exactly
   constexpr double kRatioTolerance =
       1e-6;  // relative (rounding: the ratio does not depend on delta)
-  Result<Model> m = parse_model(
-      "marionette-model 1\nname twin\n"
-      "joint base fixed\n  center 0 0 0\n  box center 0 0 0 size 0.1 0.1 0.1\n"
-      "joint a revolute\n  parent base\n  center 0 0 0\n  axis 0 0 1\n"
-      "  sphere center 0 0 0 radius 0.01\n"
-      "joint b revolute\n  parent a\n  center 0 0 0\n  axis 0 0 1\n"
-      "  capsule from 0 0 0 to 1 0 0 radius 0.05\n",
-      "twin.model");
-  ASSERT_TRUE(m.ok()) << m.error();
-  const Skeleton& s = m->skeleton;
+  // a fixed base, then revolute a and b about z at the origin, b carrying a 1 m capsule
+  std::vector<JointDesc> joints(3);
+  const char* names[] = {"base", "a", "b"};
+  for (int i = 0; i < 3; ++i) {
+    joints[i].name = joints[i].link.name = names[i];
+    joints[i].parent = i - 1;
+    joints[i].axis = {0, 0, 1};
+    joints[i].link.shapes.emplace_back();
+  }
+  joints[0].type = JointType::kFixed;
+  joints[0].link.shapes[0].size = Vec3(0.1);  // a box
+  joints[1].link.shapes[0].type = ShapeType::kSphere;
+  joints[1].link.shapes[0].size = Vec3(0.01);
+  Shape& capsule = joints[2].link.shapes[0];
+  capsule.type = ShapeType::kCapsule;
+  capsule.to = {1, 0, 0};
+  capsule.size = Vec3(0.05);
+  Result<Skeleton> made = Skeleton::create("twin", std::move(joints));
+  ASSERT_TRUE(made.ok()) << made.error();
+  const Skeleton& s = *made;
   const int tip = s.find_link("b");
   for (const auto& [w1, w2] : {std::pair{1.0, 1.0}, {1.0, 4.0}, {10.0, 1.0}, {3.0, 7.0}}) {
     DlsSolver solver(s);

@@ -5,7 +5,6 @@
 #include <cmath>
 #include <random>
 
-#include "marionette/formats/model.hpp"
 #include "marionette/kinematics/pose.hpp"
 #include "test_models.hpp"
 
@@ -310,18 +309,6 @@ TEST(Clip, CheckClipSaysWhatDoesNotFit) {
   Clip nan = clip;
   nan.keys[0].q[3] = std::nan("");
   EXPECT_EQ(check_clip(nan, s).error(), "key 0: values must be finite");
-}
-
-TEST(Clip, ModelMotionPlaysTheClipWhenThereIsOne) {
-  Model model(one_of_each());
-  model.animation.push_back({kSlide, 0.0, 0.5, 4.0, 0.0});  // 0.5 sin(2 pi t / 4)
-  std::vector<double> q;
-  sample_model_motion(model, 1.0, q);
-  EXPECT_NEAR(q[kSlide], 0.5, 1e-15);  // no clip: the sine animation
-  model.clip = two_keys(model.skeleton, std::vector<double>(kDofs, 0.0),
-                        std::vector<double>(kDofs, 0.2), 0.0, 2.0);
-  sample_model_motion(model, 1.0, q);
-  EXPECT_NEAR(q[kSlide], 0.1, 1e-15);  // the clip instead
 }
 
 }  // namespace
