@@ -12,7 +12,12 @@ marionette_add_layer(formats
   model_file.cpp
   model_list.cpp
   text.cpp
+  urdf_attributes.cpp
+  urdf_frames.cpp
   urdf_import.cpp
+  urdf_joints.cpp
+  urdf_links.cpp
+  urdf_tree.cpp
 )
 
 # URDF import parses XML with tinyxml2 (Debian: libtinyxml2-dev)
