@@ -10,6 +10,11 @@ marionette_add_layer(formats
   json_writer.cpp
   model.cpp
   model_file.cpp
+  model_file_animation.cpp
+  model_file_joints.cpp
+  model_file_lines.cpp
+  model_file_shapes.cpp
+  model_file_writer.cpp
   model_list.cpp
   text.cpp
   urdf_attributes.cpp
