@@ -1,12 +1,13 @@
 // marionette window (the default command): the posing window. GLFW feeds keyboard and mouse
-// events to a PosingSession, which the renderer and the panel draw every frame.
+// events to a PosingSession (window_input.cpp), which the renderer and the panel draw every frame;
+// V records the scene (window_recorder.cpp). Here: the command's options, the window and its
+// context, and the main loop.
 #define GLFW_INCLUDE_NONE  // GL comes from glad (gl.hpp)
 #include <GLFW/glfw3.h>
 #include <imgui_impl_glfw.h>
 
 #include <chrono>
 #include <cstdlib>
-#include <future>
 #include <memory>
 #include <optional>
 #include <ostream>
@@ -21,13 +22,14 @@
 #include "marionette/formats/json_writer.hpp"
 #include "marionette/formats/text.hpp"
 #include "marionette/media/image.hpp"
-#include "marionette/media/video_encoder.hpp"
 #include "marionette/render/framebuffer.hpp"
 #include "marionette/render/gl_status.hpp"
 #include "marionette/render/imgui_setup.hpp"
 #include "marionette/render/renderer.hpp"
 #include "marionette/ui/panel.hpp"
 #include "marionette/ui/scene_of.hpp"
+#include "window_input.hpp"
+#include "window_recorder.hpp"
 
 namespace marionette::cli {
 
@@ -42,9 +44,6 @@ const Viewport kDefaultSize{800, 600};
 // display (as under Xvfb), frames per second (--max-fps changes it; 0 draws as fast as it can).
 constexpr double kMaxFramesPerSecond = 60.0;
 constexpr double kMaxFpsLimit = 1000.0;
-// While recording (V) every frame advances the session by this much, so the frames make a video
-// of this rate however long each takes to draw and write, frames per second.
-constexpr int kRecordingFps = 30;
 
 // Where autosaves go: $XDG_STATE_HOME/marionette, else ~/.local/state/marionette, else none.
 std::filesystem::path default_autosave_dir() {
@@ -55,236 +54,7 @@ std::filesystem::path default_autosave_dir() {
   return {};
 }
 
-// V's output: an MP4 through ffmpeg when it is installed, else numbered PNG frames.
-class WindowRecorder {
- public:
-  // Called every frame after the scene is drawn (before the panel: the video shows the scene).
-  void frame(PosingSession& session, int width, int height) {
-    poll(session);
-    if (!session.recording()) {
-      finish(session);
-      return;
-    }
-    if (!started_) start(session, width, height);
-    if (!session.recording()) return;
-    const media::Image image = render::read_framebuffer(width, height);
-    if (video_) {
-      // the video keeps its first size: a resized window's frames are cropped or padded
-      std::vector<std::uint8_t>& rgb = scratch_;
-      rgb.assign(static_cast<std::size_t>(video_width_) * video_height_ * 3, 0);
-      const int w = std::min(video_width_, image.width), h = std::min(video_height_, image.height);
-      for (int y = 0; y < h; ++y)
-        std::copy_n(image.rgb.data() + static_cast<std::size_t>(y) * image.width * 3, w * 3,
-                    rgb.data() + static_cast<std::size_t>(y) * video_width_ * 3);
-      Result<void> added = video_->add_frame(rgb);
-      if (!added) {
-        video_.reset();
-        session.recording_failed(added.error());
-        started_ = false;
-        return;
-      }
-      session.next_frame_path();  // counts the frame
-      return;
-    }
-    Result<void> written = media::write_png(image, session.next_frame_path());
-    if (!written) {
-      session.recording_failed(written.error());
-      started_ = false;
-    }
-  }
-
-  // Ends a recording (V again, or the window closing). ffmpeg encodes the last frames and the
-  // video moves to its final name in the background, so the window does not stall meanwhile;
-  // poll() reports the outcome when it is there.
-  void finish(PosingSession& session) {
-    if (!started_) return;
-    started_ = false;
-    if (!video_) {
-      if (session.recording()) session.toggle_recording();
-      return;
-    }
-    if (session.recording()) session.toggle_recording();
-    wait(session);  // one finishing at a time
-    finishing_path_ = video_->path();
-    finishing_frames_ = video_->frames();
-    finishing_ =
-        std::async(std::launch::async, [video = std::move(video_)] { return video->finish(); });
-  }
-
-  // Reports a finished video in the panel; with `block`, waits for it first.
-  void poll(PosingSession& session, bool block = false) {
-    if (!finishing_.valid()) return;
-    if (!block && finishing_.wait_for(std::chrono::seconds(0)) != std::future_status::ready) return;
-    const Result<void> done = finishing_.get();
-    if (!done)
-      session.recording_failed(done.error());
-    else
-      session.set_info("recorded " + std::to_string(finishing_frames_) + " frames to " +
-                       finishing_path_.string());
-  }
-  void wait(PosingSession& session) { poll(session, /*block=*/true); }
-
- private:
-  void start(PosingSession& session, int width, int height) {
-    started_ = true;
-    if (!program_on_path("ffmpeg")) {
-      session.set_info("recording PNG frames to " + session.recording_dir().string() +
-                       " (no ffmpeg for an MP4)");
-      return;
-    }
-    VideoSettings settings;
-    settings.width = std::max(VideoEncoder::kMinSide, width & ~1);  // yuv420p: even sides
-    settings.height = std::max(VideoEncoder::kMinSide, height & ~1);
-    settings.fps = kRecordingFps;
-    const std::filesystem::path path = session.recording_dir() / "recording.mp4";
-    Result<std::unique_ptr<VideoEncoder>> opened = VideoEncoder::open(path, settings);
-    if (!opened) {
-      session.set_info("recording PNG frames (no MP4: " + opened.error() + ")");
-      return;
-    }
-    video_ = std::move(opened).value();
-    video_width_ = settings.width;
-    video_height_ = settings.height;
-    session.set_info("recording " + path.string() + " (V stops)");
-  }
-
-  bool started_ = false;
-  std::unique_ptr<VideoEncoder> video_;
-  int video_width_ = 0, video_height_ = 0;
-  std::future<Result<void>> finishing_;  // the last video's finish(), in the background
-  std::filesystem::path finishing_path_;
-  int finishing_frames_ = 0;
-  std::vector<std::uint8_t> scratch_;
-};
-
-// What the GLFW callbacks reach through the window's user pointer.
-struct WindowState {
-  PosingSession* session = nullptr;
-  GLFWwindow* window = nullptr;
-  Vec2 cursor{0.0};  // framebuffer pixels
-
-  // cursor position in framebuffer pixels (they differ from screen pixels on HiDPI displays)
-  Vec2 to_pixels(double x, double y) const {
-    int ww = 1, wh = 1, fw = 1, fh = 1;
-    glfwGetWindowSize(window, &ww, &wh);
-    glfwGetFramebufferSize(window, &fw, &fh);
-    return {x * fw / std::max(ww, 1), y * fh / std::max(wh, 1)};
-  }
-};
-
-WindowState& state_of(GLFWwindow* w) {
-  return *static_cast<WindowState*>(glfwGetWindowUserPointer(w));
-}
-
-std::string window_title(const PosingSession& session) {
-  return "Marionette - " + session.skeleton().name();
-}
-
-void on_key(GLFWwindow* w, int key, int, int action, int mods) {
-  if (action == GLFW_RELEASE || ImGui::GetIO().WantCaptureKeyboard) return;
-  WindowState& s = state_of(w);
-  PosingSession& session = *s.session;
-  // held arrows repeat; every other key acts once per press
-  switch (key) {
-    case GLFW_KEY_LEFT:
-      session.steer(+1);
-      return;
-    case GLFW_KEY_RIGHT:
-      session.steer(-1);
-      return;
-    case GLFW_KEY_UP:
-      session.change_speed(+1);
-      return;
-    case GLFW_KEY_DOWN:
-      session.change_speed(-1);
-      return;
-    default:
-      break;
-  }
-  if (action != GLFW_PRESS) return;
-  if ((mods & GLFW_MOD_CONTROL) != 0) {
-    // Ctrl: the clip file and undo; no plain key acts with Ctrl held
-    const bool shift = (mods & GLFW_MOD_SHIFT) != 0;
-    Result<void> done;
-    if (key == GLFW_KEY_S)
-      done = session.save_clip();
-    else if (key == GLFW_KEY_O)
-      done = session.load_clip();
-    else if (key == GLFW_KEY_Z && !shift)
-      session.undo();
-    else if ((key == GLFW_KEY_Z && shift) || key == GLFW_KEY_Y)
-      session.redo();
-    (void)done;  // the panel shows how it went
-    return;
-  }
-  if (key == GLFW_KEY_K) {
-    session.store_key();
-  } else if (key == GLFW_KEY_P) {
-    session.toggle_playback();
-  } else if (key == GLFW_KEY_V) {
-    session.toggle_recording();
-  } else if (key == GLFW_KEY_B) {
-    session.toggle_balance();
-  } else if (key == GLFW_KEY_G) {
-    Result<void> walking = session.toggle_walking();
-    (void)walking;  // the status line says why not
-  } else if (key >= GLFW_KEY_1 && key <= GLFW_KEY_9) {
-    if (session.select_bundled(key - GLFW_KEY_0))
-      glfwSetWindowTitle(w, window_title(session).c_str());
-  } else if (key >= GLFW_KEY_KP_1 && key <= GLFW_KEY_KP_9) {
-    if (session.select_bundled(key - GLFW_KEY_KP_0))
-      glfwSetWindowTitle(w, window_title(session).c_str());
-  } else if (key == GLFW_KEY_SPACE) {
-    session.toggle_mode();
-  } else if (key == GLFW_KEY_R) {
-    session.reset_pose();
-  } else if (key == GLFW_KEY_C) {
-    session.clear_pins();
-  } else if (key == GLFW_KEY_S) {
-    session.toggle_skin();  // the status line says why not, if the character has no skin
-  } else if (key == GLFW_KEY_H) {
-    session.toggle_help();
-  } else if (key == GLFW_KEY_ESCAPE) {
-    glfwSetWindowShouldClose(w, GLFW_TRUE);
-  }
-}
-
-void on_mouse_button(GLFWwindow* w, int button, int action, int mods) {
-  WindowState& s = state_of(w);
-  MouseButton b;
-  if (button == GLFW_MOUSE_BUTTON_LEFT)
-    b = MouseButton::kLeft;
-  else if (button == GLFW_MOUSE_BUTTON_RIGHT)
-    b = MouseButton::kRight;
-  else if (button == GLFW_MOUSE_BUTTON_MIDDLE)
-    b = MouseButton::kMiddle;
-  else
-    return;
-  double x = 0, y = 0;
-  glfwGetCursorPos(w, &x, &y);
-  s.cursor = s.to_pixels(x, y);
-  if (action == GLFW_PRESS) {
-    if (!ImGui::GetIO().WantCaptureMouse)
-      s.session->mouse_down(b, s.cursor, (mods & GLFW_MOD_SHIFT) != 0);
-  } else if (action == GLFW_RELEASE) {
-    s.session->mouse_up(b, s.cursor);  // always: a gesture never stays stuck
-  }
-}
-
-void on_cursor_pos(GLFWwindow* w, double x, double y) {
-  WindowState& s = state_of(w);
-  s.cursor = s.to_pixels(x, y);
-  s.session->mouse_move(s.cursor);
-}
-
-void on_cursor_enter(GLFWwindow* w, int entered) {
-  if (!entered) state_of(w).session->mouse_leave();
-}
-
-void on_scroll(GLFWwindow* w, double, double dy) {
-  if (!ImGui::GetIO().WantCaptureMouse) state_of(w).session->scroll(dy);
-}
-
+// The --state-out file: the session's state, the frame times and the renderer, as JSON.
 void write_state(const std::string& path, const PosingSession& session,
                  const app::FrameStats& stats, const std::string& renderer, int samples,
                  std::ostream& err) {
@@ -372,7 +142,7 @@ int run(const ParsedArgs& args, std::ostream&, std::ostream& err) {
   }
 
   Result<std::unique_ptr<app::GlfwWindow>> opened =
-      app::GlfwWindow::open(session.viewport(), window_title(session));
+      app::GlfwWindow::open(session.viewport(), app::window_title(session));
   if (!opened) {
     err << "marionette: " << opened.error() << '\n';
     return kExitFailure;
@@ -388,13 +158,8 @@ int run(const ParsedArgs& args, std::ostream&, std::ostream& err) {
   std::unique_ptr<render::Renderer> renderer = std::move(made).value();
 
   // our callbacks first: Dear ImGui's GLFW backend chains to them
-  WindowState state{&session, w, {}};
-  glfwSetWindowUserPointer(w, &state);
-  glfwSetKeyCallback(w, on_key);
-  glfwSetMouseButtonCallback(w, on_mouse_button);
-  glfwSetCursorPosCallback(w, on_cursor_pos);
-  glfwSetCursorEnterCallback(w, on_cursor_enter);
-  glfwSetScrollCallback(w, on_scroll);
+  app::WindowState state{&session, w, {}};
+  app::install_input_callbacks(w, state);
   ImGuiContext* imgui = render::create_imgui_context();
   ImGui_ImplGlfw_InitForOpenGL(w, true);
   if (!render::init_imgui_gl()) {
@@ -405,7 +170,7 @@ int run(const ParsedArgs& args, std::ostream&, std::ostream& err) {
   }
 
   app::FrameStats stats;
-  WindowRecorder recorder;
+  app::WindowRecorder recorder;
   std::optional<media::Image> last_frame;
   const std::optional<std::string> screenshot = args.get("screenshot-out");
   double last = glfwGetTime();
@@ -430,7 +195,7 @@ int run(const ParsedArgs& args, std::ostream&, std::ostream& err) {
     }
     session.set_viewport({fw, fh});
     const double now = glfwGetTime();
-    session.update(session.recording() ? 1.0 / kRecordingFps : now - last);
+    session.update(session.recording() ? 1.0 / app::kRecordingFps : now - last);
     last = now;
     const double drawing = glfwGetTime();
 
