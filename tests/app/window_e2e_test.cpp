@@ -2,19 +2,18 @@
 // Space, a click on the chain and a drag; then its --state-out file, its screenshot, and
 // `marionette render` of the same state.
 #include <gtest/gtest.h>
-#include <unistd.h>
 
-#include <fstream>
+#include <optional>
 
 #include "json_reader.hpp"
 #include "marionette/formats/clip_file.hpp"
-#include "marionette/formats/file_io.hpp"
 #include "marionette/formats/text.hpp"
 #include "marionette/media/image.hpp"
 #include "marionette/session/framing.hpp"
 #include "marionette/view/picking.hpp"
 #include "run_command.hpp"
 #include "test_models.hpp"
+#include "xvfb_driver.hpp"
 
 namespace marionette {
 namespace {
@@ -26,17 +25,8 @@ constexpr int kPixelThreshold = 40;
 constexpr double kMaxDifferingFraction = 0.01;
 constexpr double kMaxMeanDifference = 1.5;
 
-bool have(const char* program) {
-  return test::run_command(std::string("command -v ") + program).exit_code == 0;
-}
-
 std::string vec(const Vec3& v) {
   return format_number(v.x) + "," + format_number(v.y) + "," + format_number(v.z);
-}
-
-Vec3 to_vec(const test::JsonValue& v) {
-  const std::vector<double> n = v.numbers();
-  return {n.at(0), n.at(1), n.at(2)};
 }
 
 // Integer pixels, as the cursor reports them.
@@ -44,59 +34,10 @@ Vec2 whole(const Vec2& p) {
   return {std::round(p.x), std::round(p.y)};
 }
 
-std::string pixel(const Vec2& p) {
-  return std::to_string(static_cast<int>(p.x)) + " " + std::to_string(static_cast<int>(p.y));
-}
-
-class WindowEndToEnd : public ::testing::Test {
+// The window tests' fixture: a fresh Xvfb for each window (tests/app/xvfb_driver.hpp).
+class WindowEndToEnd : public test::XvfbWindowTest {
  protected:
-  void SetUp() override {
-    if (!have("xvfb-run") || !have("xdotool"))
-      GTEST_SKIP() << "xvfb-run or xdotool is not installed (apt-get install xvfb xauth xdotool): "
-                      "the real-window tests need them";
-    dir_ = test::make_temp_dir("window");
-  }
-  void TearDown() override {
-    if (!dir_.empty() && !HasFailure()) std::filesystem::remove_all(dir_);
-  }
-
-  // Runs `actions` (xdotool lines, $WID is the window) against a marionette window started with
-  // `args`, under a fresh Xvfb; returns the script's output.
-  test::CommandResult run_window(const std::string& args, const std::string& actions) {
-    const std::string script = dir_ + "/drive.sh";
-    // xvfb-run can hand over before its server takes connections: wait until it does
-    std::ofstream(script)
-        << "#!/bin/sh\n"
-           "for i in $(seq 1 100); do\n"
-           "  xdotool getdisplaygeometry >/dev/null 2>&1 && break\n"
-           "  sleep 0.1\n"
-           "done\n"
-        << test::marionette_exe() << " window " << args << " >" << dir_ << "/app.out 2>" << dir_
-        << "/app.err &\n"
-        << "PID=$!\n"
-           "WID=''\n"
-           "for i in $(seq 1 600); do\n"
-           "  WID=$(xdotool search --name '^Marionette' 2>/dev/null | head -n 1)\n"
-           "  [ -n \"$WID\" ] && break\n"
-           "  kill -0 $PID 2>/dev/null || { echo 'the window died:'; cat "
-        << dir_
-        << "/app.err; exit 3; }\n"
-           "  sleep 0.1\n"
-           "done\n"
-           "[ -n \"$WID\" ] || { kill $PID; echo 'no window'; exit 4; }\n"
-           "sleep 1.5\n"
-        << actions
-        << "wait $PID\n"
-           "echo \"exit=$?\"\n";
-    // -noreset: Xvfb would otherwise reset when its last client (the readiness probe above)
-    // leaves, and the window could connect during the reset and find no display
-    // a server number of our own (-a moves on from it if taken), away from other users' :99
-    const int server = 100 + static_cast<int>(getpid() % 800);
-    return test::run_command("xvfb-run -a -n " + std::to_string(server) +
-                             " -s '-screen 0 1024x768x24 -noreset' sh " + script);
-  }
-
-  std::string dir_;
+  WindowEndToEnd() : XvfbWindowTest("window", 0) {}
 };
 
 TEST_F(WindowEndToEnd, NumberKeySpaceClickAndDragPosesTheChain) {
@@ -118,9 +59,10 @@ TEST_F(WindowEndToEnd, NumberKeySpaceClickAndDragPosesTheChain) {
   constexpr int kSteps = 8;
   for (int i = 1; i <= kSteps; ++i)
     drag += "xdotool mousemove --window $WID " +
-            pixel(whole(press + (release - press) * (i / double(kSteps)))) + "\nsleep 0.1\n";
+            test::xdotool_pixel(whole(press + (release - press) * (i / double(kSteps)))) +
+            "\nsleep 0.1\n";
   const std::string xshot = dir_ + "/x-screenshot.png";
-  const bool have_import = have("import");
+  const bool have_import = test::have_program("import");
   const std::string actions =
       "xdotool mousemove --window $WID 780 580\n"
       "xdotool windowfocus $WID\n"
@@ -129,7 +71,7 @@ TEST_F(WindowEndToEnd, NumberKeySpaceClickAndDragPosesTheChain) {
       "xdotool key space\nsleep 0.4\n"
       "xdotool key r\nsleep 0.6\n"
       "xdotool mousemove --window $WID " +
-      pixel(press) +
+      test::xdotool_pixel(press) +
       "\nsleep 0.4\n"
       "xdotool mousedown 1\nsleep 0.4\n" +
       drag +
@@ -141,29 +83,26 @@ TEST_F(WindowEndToEnd, NumberKeySpaceClickAndDragPosesTheChain) {
   const std::string shot = dir_ + "/screenshot.png";
   const test::CommandResult r =
       run_window("--state-out " + state_path + " --screenshot-out " + shot, actions);
-  const std::string app_err =
-      read_file(dir_ + "/app.err").ok() ? *read_file(dir_ + "/app.err") : "";
+  const std::string app_err = app_errors();
   ASSERT_NE(r.out.find("exit=0"), std::string::npos) << r.out << r.err << app_err;
   EXPECT_EQ(app_err, "") << "the window reported errors";
 
   // the state file
-  Result<std::string> text = read_file(state_path);
-  ASSERT_TRUE(text.ok()) << text.error();
-  const auto doc = test::parse_json(*text);
-  ASSERT_TRUE(doc.has_value()) << *text;
-  const test::JsonValue& st = *doc;
+  const std::optional<test::WindowStateFile> state = read_state(state_path);
+  ASSERT_TRUE(state);
+  const test::JsonValue& st = state->json;
   EXPECT_EQ(st["mode"].string, "ik");
   EXPECT_EQ(st["model"].string, "chain10");
   EXPECT_EQ(st["gl_errors"].number, 0);
   EXPECT_EQ(st["viewport"].numbers(), (std::vector<double>{800, 600}));
-  ASSERT_EQ(st["pins"].size(), 1u) << *text;
+  ASSERT_EQ(st["pins"].size(), 1u) << state->text;
   const test::JsonValue& pin = st["pins"][0];
   EXPECT_EQ(pin["link"].string, "link10");
-  EXPECT_LT(glm::length(to_vec(pin["body_point"]) - grabbed.p_body), 1e-9)
+  EXPECT_LT(glm::length(test::json_vec3(pin["body_point"]) - grabbed.p_body), 1e-9)
       << "the pin is not at the point under the press";
 
   // the target moved in the view plane through the grabbed point, and sits under the release
-  const Vec3 target = to_vec(pin["target"]);
+  const Vec3 target = test::json_vec3(pin["target"]);
   const Vec3 start = grabbed.p_world;
   EXPECT_NEAR(dot(target - start, camera.forward()), 0.0, 1e-9);
   const Ray ray = pixel_ray(camera, kWindow, release);
@@ -176,7 +115,7 @@ TEST_F(WindowEndToEnd, NumberKeySpaceClickAndDragPosesTheChain) {
   EXPECT_NEAR(dot(target - start, camera.right()), -120 * metres_per_pixel, 1e-9);
 
   // and the chain's tip followed it: in the chain's plane (it cannot leave it), and on screen
-  const Vec3 reached = to_vec(pin["reached"]);
+  const Vec3 reached = test::json_vec3(pin["reached"]);
   EXPECT_NEAR(reached.x, target.x, 5e-3);
   EXPECT_NEAR(reached.z, target.z, 5e-3);
   EXPECT_LT(glm::length(world_to_pixel(camera, kWindow, reached).pixel - release), 3.0);
@@ -190,11 +129,11 @@ TEST_F(WindowEndToEnd, NumberKeySpaceClickAndDragPosesTheChain) {
   const test::JsonValue& c = st["camera"];
   const std::string cam = format_number(c["yaw"].number) + "," + format_number(c["pitch"].number) +
                           "," + format_number(c["distance"].number) + "," +
-                          vec(to_vec(c["target"]));
+                          vec(test::json_vec3(c["target"]));
   const std::string rendered = dir_ + "/render.png";
   const test::CommandResult rr = test::run_command(
       test::marionette_exe() + " render --model " + st["model_file"].string + " --q " + qs +
-      " --mode ik --pin link10:" + vec(to_vec(pin["body_point"])) + "=" + vec(target) +
+      " --mode ik --pin link10:" + vec(test::json_vec3(pin["body_point"])) + "=" + vec(target) +
       " --camera " + cam + " --size 800x600 --ui --out " + rendered);
   ASSERT_EQ(rr.exit_code, 0) << rr.err;
   Result<media::Image> from_render = media::read_png(rendered);
@@ -221,19 +160,18 @@ TEST_F(WindowEndToEnd, RightClickRemovesAPinAndTheWindowQuitsCleanly) {
   const Vec3 p = point_world(rest, chain.skeleton.find_link("link10"), p_body);
   const Vec2 at = whole(world_to_pixel(camera, kWindow, p).pixel);
   const std::string state_path = dir_ + "/state.json";
-  const test::CommandResult r = run_window("--model chain10 --mode ik --pin link10:" + vec(p_body) +
-                                               "=" + vec(p) + " --state-out " + state_path,
-                                           "xdotool mousemove --window $WID " + pixel(at) +
-                                               "\nsleep 0.4\nxdotool click 3\nsleep 0.8\n"
-                                               "xdotool windowfocus $WID\nxdotool key Escape\n");
+  const test::CommandResult r =
+      run_window("--model chain10 --mode ik --pin link10:" + vec(p_body) + "=" + vec(p) +
+                     " --state-out " + state_path,
+                 "xdotool mousemove --window $WID " + test::xdotool_pixel(at) +
+                     "\nsleep 0.4\nxdotool click 3\nsleep 0.8\n"
+                     "xdotool windowfocus $WID\nxdotool key Escape\n");
   ASSERT_NE(r.out.find("exit=0"), std::string::npos) << r.out << r.err;
-  Result<std::string> text = read_file(state_path);
-  ASSERT_TRUE(text.ok()) << text.error();
-  const auto doc = test::parse_json(*text);
-  ASSERT_TRUE(doc.has_value());
-  EXPECT_EQ((*doc)["mode"].string, "ik");
-  EXPECT_EQ((*doc)["pins"].size(), 0u) << *text;
-  EXPECT_GT((*doc)["frames"].number, 3);
+  const std::optional<test::WindowStateFile> state = read_state(state_path);
+  ASSERT_TRUE(state);
+  EXPECT_EQ(state->json["mode"].string, "ik");
+  EXPECT_EQ(state->json["pins"].size(), 0u) << state->text;
+  EXPECT_GT(state->json["frames"].number, 3);
 }
 
 TEST_F(WindowEndToEnd, KeysStoredWithKPlayBackInterpolatedWithP) {
@@ -253,7 +191,8 @@ TEST_F(WindowEndToEnd, KeysStoredWithKPlayBackInterpolatedWithP) {
   constexpr int kSteps = 6;
   for (int i = 1; i <= kSteps; ++i)
     drag += "xdotool mousemove --window $WID " +
-            pixel(whole(press + (release - press) * (i / double(kSteps)))) + "\nsleep 0.1\n";
+            test::xdotool_pixel(whole(press + (release - press) * (i / double(kSteps)))) +
+            "\nsleep 0.1\n";
   const std::string actions =
       "xdotool mousemove --window $WID 780 580\n"
       "xdotool windowfocus $WID\n"
@@ -261,7 +200,7 @@ TEST_F(WindowEndToEnd, KeysStoredWithKPlayBackInterpolatedWithP) {
       "xdotool key r\nsleep 0.5\n"
       "xdotool key k\nsleep 0.4\n"
       "xdotool mousemove --window $WID " +
-      pixel(press) + "\nsleep 0.4\nxdotool mousedown 1\nsleep 0.3\n" + drag +
+      test::xdotool_pixel(press) + "\nsleep 0.4\nxdotool mousedown 1\nsleep 0.3\n" + drag +
       "xdotool mouseup 1\nsleep 2\n"
       "xdotool mousemove --window $WID 780 580\nsleep 0.3\n"
       "xdotool key k\nsleep 0.4\n"
@@ -274,21 +213,18 @@ TEST_F(WindowEndToEnd, KeysStoredWithKPlayBackInterpolatedWithP) {
       run_window("--model chain10 --mode ik --key-step 4 --clip " + clip_path + " --autosave-dir " +
                      dir_ + "/autosave --state-out " + state_path,
                  actions);
-  const std::string app_err =
-      read_file(dir_ + "/app.err").ok() ? *read_file(dir_ + "/app.err") : "";
+  const std::string app_err = app_errors();
   ASSERT_NE(r.out.find("exit=0"), std::string::npos) << r.out << r.err << app_err;
   EXPECT_EQ(app_err, "");
 
-  Result<std::string> text = read_file(state_path);
-  ASSERT_TRUE(text.ok()) << text.error();
-  const auto doc = test::parse_json(*text);
-  ASSERT_TRUE(doc.has_value()) << *text;
-  const test::JsonValue& st = *doc;
+  const std::optional<test::WindowStateFile> state = read_state(state_path);
+  ASSERT_TRUE(state);
+  const test::JsonValue& st = state->json;
   const test::JsonValue& keys = st["clip"]["keys"];
-  ASSERT_EQ(keys.size(), 2u) << *text;
+  ASSERT_EQ(keys.size(), 2u) << state->text;
   EXPECT_EQ(keys[0]["time"].number, 0.0);
   EXPECT_EQ(keys[1]["time"].number, 4.0);
-  EXPECT_TRUE(st["playing"].boolean) << *text;
+  EXPECT_TRUE(st["playing"].boolean) << state->text;
   const std::vector<double> a = keys[0]["q"].numbers(), b = keys[1]["q"].numbers();
   ASSERT_EQ(a.size(), 10u);
   ASSERT_EQ(b.size(), 10u);
@@ -332,14 +268,12 @@ TEST_F(WindowEndToEnd, CtrlZUndoesKeysCtrlShiftZRedoesAndAFailedLoadChangesNothi
                  "xdotool key ctrl+shift+z\nsleep 0.2\nxdotool key ctrl+o\nsleep 0.3\n"
                  "xdotool key Escape\n");
   ASSERT_NE(r.out.find("exit=0"), std::string::npos) << r.out << r.err;
-  Result<std::string> text = read_file(state_path);
-  ASSERT_TRUE(text.ok()) << text.error();
-  const auto doc = test::parse_json(*text);
-  ASSERT_TRUE(doc.has_value()) << *text;
-  const test::JsonValue& st = *doc;
-  EXPECT_EQ(st["clip"]["keys"].size(), 2u) << *text;
-  EXPECT_EQ(st["redo_depth"].number, 1) << *text;
-  EXPECT_NE(st["status"].string.find("missing.clip"), std::string::npos) << *text;
+  const std::optional<test::WindowStateFile> state = read_state(state_path);
+  ASSERT_TRUE(state);
+  const test::JsonValue& st = state->json;
+  EXPECT_EQ(st["clip"]["keys"].size(), 2u) << state->text;
+  EXPECT_EQ(st["redo_depth"].number, 1) << state->text;
+  EXPECT_NE(st["status"].string.find("missing.clip"), std::string::npos) << state->text;
   // the unsaved clip went to the recovery file on exit
   EXPECT_TRUE(std::filesystem::exists(dir_ + "/autosave/chain10.clip"));
 }
