@@ -97,9 +97,15 @@ void on_mouse_button(GLFWwindow* w, int button, int action, int mods) {
     b = MouseButton::kMiddle;
   else
     return;
-  double x = 0, y = 0;
-  glfwGetCursorPos(w, &x, &y);
-  s.cursor = s.to_pixels(x, y);
+  // where the cursor was when the button went down, as the cursor events so far say: after a long
+  // frame the queued moves, press and drag arrive together, and asking GLFW for the position
+  // now would give where the drag ended
+  if (!s.cursor_known) {
+    double x = 0, y = 0;
+    glfwGetCursorPos(w, &x, &y);
+    s.cursor = s.to_pixels(x, y);
+    s.cursor_known = true;
+  }
   if (action == GLFW_PRESS) {
     if (!ImGui::GetIO().WantCaptureMouse)
       s.session->mouse_down(b, s.cursor, (mods & GLFW_MOD_SHIFT) != 0);
@@ -111,6 +117,7 @@ void on_mouse_button(GLFWwindow* w, int button, int action, int mods) {
 void on_cursor_pos(GLFWwindow* w, double x, double y) {
   WindowState& s = state_of(w);
   s.cursor = s.to_pixels(x, y);
+  s.cursor_known = true;
   s.session->mouse_move(s.cursor);
 }
 

@@ -16,7 +16,8 @@ namespace marionette::app {
 struct WindowState {
   PosingSession* session = nullptr;
   GLFWwindow* window = nullptr;
-  Vec2 cursor{0.0};  // framebuffer pixels
+  Vec2 cursor{0.0};           // framebuffer pixels, as of the last cursor event
+  bool cursor_known = false;  // whether a cursor event (or a query) has set `cursor`
 
   // cursor position in framebuffer pixels (they differ from screen pixels on HiDPI displays)
   Vec2 to_pixels(double x, double y) const;
