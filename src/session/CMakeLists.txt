@@ -1,9 +1,21 @@
-# session: the posing session (everything the window does, without a window), the character's
-# framing, demo scripts and their runner.
+# session: the posing session (everything the window does, without a window) as a façade over its
+# parts (the character, the mouse gestures, the pins, the animator, the clip files, balance,
+# walking, recording, the status line, the state JSON), the character's framing, demo scripts and
+# their runner.
 marionette_add_layer(session
+  animator.cpp
+  balance_control.cpp
+  character.cpp
+  clip_files.cpp
   demo_runner.cpp
   demo_script.cpp
   framing.cpp
   modes.cpp
+  mouse_gestures.cpp
+  pins.cpp
   posing_session.cpp
+  recording_control.cpp
+  session_state.cpp
+  status_line.cpp
+  walk_control.cpp
 )
