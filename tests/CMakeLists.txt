@@ -65,9 +65,13 @@ marionette_add_test(view_tests LABELS view LIBS marionette_view SOURCES
 )
 # the posing window's logic without a window, demo scripts (parser and runner, no GL)
 marionette_add_test(session_tests LABELS session LIBS marionette_session SOURCES
+  session/animator_test.cpp
+  session/clip_files_test.cpp
   session/demo_runner_test.cpp
   session/demo_script_test.cpp
   session/framing_test.cpp
+  session/mouse_gestures_test.cpp
+  session/pins_test.cpp
   session/posing_session_animator_test.cpp
   session/posing_session_skin_test.cpp
   session/posing_session_test.cpp
