@@ -23,12 +23,18 @@ target_include_directories(marionette_imgui_gl PRIVATE ${IMGUI_INCLUDEDIR}/backe
 target_link_libraries(marionette_imgui_gl PUBLIC marionette_glad PkgConfig::IMGUI)
 
 marionette_add_layer(render
+  character_pass.cpp
+  composite_pass.cpp
+  environment_pass.cpp
   framebuffer.cpp
   gl.cpp
   imgui_setup.cpp
   mesh.cpp
+  overlay_pass.cpp
+  render_targets.cpp
   renderer.cpp
   shader.cpp
+  shadow_pass.cpp
   shape_batch.cpp
   skin_gpu.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/shader_sources.cpp
