@@ -16,7 +16,7 @@ set(MARIONETTE_LAYER_TABLE
   "render      : media view motion kinematics numerics"
   "ui          : render session kinematics"
   "commandline : session formats kinematics numerics"
-  "app         : commandline ui render media view formats numerics"
+  "app         : commandline ui render session media view formats numerics"
   "headless    : commandline ui render session media formats motion numerics"
   "cli         : commandline session media formats kinematics numerics"
 )

@@ -152,11 +152,13 @@ TEST(Layering, EveryArrowOfTheTableIsUsed) {
 
 TEST(Layering, EverySourceFolderIsALayer) {
   const LayerTable table = real_table();
-  for (const char* top : {"src", "include/marionette"})
-    for (const auto& entry : fs::directory_iterator(kRoot / top))
-      if (entry.is_directory())
-        EXPECT_TRUE(table.has(entry.path().filename().string()))
-            << top << "/" << entry.path().filename().string() << " is not in cmake/layers.cmake";
+  for (const char* top : {"src", "include/marionette"}) {
+    for (const auto& entry : fs::directory_iterator(kRoot / top)) {
+      if (!entry.is_directory()) continue;
+      EXPECT_TRUE(table.has(entry.path().filename().string()))
+          << top << "/" << entry.path().filename().string() << " is not in cmake/layers.cmake";
+    }
+  }
   for (const std::string& layer : table.order)
     EXPECT_TRUE(fs::is_directory(kRoot / "src" / layer)) << "no src/" << layer;
 }
