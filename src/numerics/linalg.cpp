@@ -108,52 +108,6 @@ void lu_solve_impl(const double* lu, int runtime_n, const int* pivots, double* b
 
 }  // namespace
 
-bool lu_solve_3x3(double* a, double* b) {
-  // the same steps as lu_factor + lu_solve for n = 3, written out (the IK step's one-pin system)
-  double scale = 0.0;
-  for (int i = 0; i < 9; ++i) scale = std::max(scale, std::abs(a[i]));
-  if (!(scale > 0.0) || !std::isfinite(scale)) return false;
-  const double threshold = kSingularPivotRelative * scale;
-  double* r0 = a;
-  double* r1 = a + 3;
-  double* r2 = a + 6;
-  double b0 = b[0], b1 = b[1], b2 = b[2];
-  // column 0: pivot, then eliminate rows 1 and 2
-  if (std::abs(r1[0]) > std::abs(r0[0]) && std::abs(r1[0]) >= std::abs(r2[0])) {
-    std::swap(r0, r1);
-    std::swap(b0, b1);
-  } else if (std::abs(r2[0]) > std::abs(r0[0])) {
-    std::swap(r0, r2);
-    std::swap(b0, b2);
-  }
-  if (!(std::abs(r0[0]) > threshold)) return false;
-  const double inv0 = 1.0 / r0[0];
-  const double l1 = r1[0] * inv0, l2 = r2[0] * inv0;
-  double a11 = r1[1] - l1 * r0[1], a12 = r1[2] - l1 * r0[2];
-  double a21 = r2[1] - l2 * r0[1], a22 = r2[2] - l2 * r0[2];
-  b1 -= l1 * b0;
-  b2 -= l2 * b0;
-  // column 1
-  if (std::abs(a21) > std::abs(a11)) {
-    std::swap(a11, a21);
-    std::swap(a12, a22);
-    std::swap(b1, b2);
-  }
-  if (!(std::abs(a11) > threshold)) return false;
-  const double inv1 = 1.0 / a11;
-  const double l = a21 * inv1;
-  a22 -= l * a12;
-  b2 -= l * b1;
-  if (!(std::abs(a22) > threshold)) return false;
-  // back-substitution
-  const double x2 = b2 / a22;
-  const double x1 = (b1 - a12 * x2) * inv1;
-  b[0] = (b0 - r0[1] * x1 - r0[2] * x2) * inv0;
-  b[1] = x1;
-  b[2] = x2;
-  return true;
-}
-
 bool lu_factor(double* a, int n, int* pivots) {
   switch (n) {
     case 1:

@@ -108,31 +108,6 @@ TEST(Lu, NonFiniteInputIsSingular) {
   EXPECT_FALSE(lu_factor(a).ok);
 }
 
-TEST(Lu, WrittenOutThreeByThreeMatchesTheGeneralOne) {
-  // random systems, systems whose pivots need every row exchange, and singular ones
-  std::mt19937 rng(9);
-  std::uniform_real_distribution<double> u(-1.0, 1.0);
-  for (int trial = 0; trial < 2000; ++trial) {
-    Matrix a(3, 3);
-    for (int i = 0; i < 9; ++i) a(i / 3, i % 3) = u(rng);
-    if (trial % 7 == 0) a(0, 0) = 0.0;  // needs a pivot
-    if (trial % 11 == 0)
-      for (int j = 0; j < 3; ++j) a(2, j) = a(0, j) + a(1, j);  // singular
-    const std::vector<double> b = {u(rng), u(rng), u(rng)};
-    std::vector<double> general;
-    const bool general_ok = solve_linear(a, b, general);
-    Matrix work = a;
-    std::vector<double> x = b;
-    const bool ok = lu_solve_3x3(work.data(), x.data());
-    ASSERT_EQ(ok, general_ok) << "trial " << trial;
-    if (!ok) continue;
-    for (int i = 0; i < 3; ++i)
-      EXPECT_NEAR(x[i], general[i], 1e-9 * (1 + std::abs(general[i]))) << trial;
-    const std::vector<double> back = multiply(a, x);
-    for (int i = 0; i < 3; ++i) EXPECT_NEAR(back[i], b[i], 1e-9) << trial;
-  }
-}
-
 TEST(Ldlt, SymmetricThreeByThreeMatchesLu) {
   // damped normal systems J J^T + d I of random 3 x 7 Jacobians, some of them rank-deficient
   std::mt19937 rng(17);

@@ -57,11 +57,6 @@ bool lu_factor(double* a, int n, int* pivots);
 // Solves A x = b in place (b becomes x) using a factor from lu_factor that returned true.
 void lu_solve(const double* lu, int n, const int* pivots, double* b);
 
-// Solves the 3 x 3 row-major system a x = b in place (b becomes x) by LU with partial pivoting,
-// written out for the IK step's one-pin case; `a` is overwritten. Same singularity test and result
-// as lu_factor + lu_solve (up to rounding); false if singular.
-bool lu_solve_3x3(double* a, double* b);
-
 // Solves the symmetric 3 x 3 system A x = b in place (b becomes x) by LDL^T without pivoting, for
 // the IK step's damped one-pin system (positive definite); `a` holds the six distinct entries
 // a00 a01 a02 a11 a12 a22. False if a pivot d_k is at or below kSingularPivotRelative times the
