@@ -90,7 +90,7 @@ TargetPaths make_paths(const Skeleton& s, const std::vector<EndEffector>& pins) 
     }
     // the unreachable target: beyond the mean, away from the root
     Vec3 out = mean - root;
-    out = norm(out) > 1e-9 ? out / norm(out) : Vec3(svd3.u[0], svd3.u[3], svd3.u[6]);
+    out = norm(out) > kMinAxisLength ? out / norm(out) : Vec3(svd3.u[0], svd3.u[3], svd3.u[6]);
     paths.mean.push_back(mean);
     paths.far.push_back(mean + kFarLengths * s.characteristic_length() * out);
     paths.axes.push_back(axes);

@@ -8,8 +8,6 @@ namespace marionette {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
-// Axes shorter than this (metres or unitless) are rejected as zero-length.
-constexpr double kMinAxisLength = 1e-9;
 // An axis whose length is within this of 1 is unit already: normalising it again could change its
 // last bits (and format_model's text would change when read back).
 constexpr double kUnitAxisSlack = 1e-15;

@@ -19,8 +19,6 @@ constexpr double kMaxPixel = 16384.0;
 constexpr int kMaxSteps = 100;
 // Wheel steps one zoom line may stand for.
 constexpr double kMaxZoomSteps = 100.0;
-// The shortest axis an arc accepts before normalising it.
-constexpr double kMinAxisLength = 1e-9;
 
 const char* const kKeywords =
     "model, mode, camera, orbit, zoom, pin, unpin, clear, move, drag, balance, ik-steps, damping, "

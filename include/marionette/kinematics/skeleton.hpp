@@ -38,6 +38,13 @@ const char* joint_type_name(JointType type);
 // Parses "revolute", "prismatic", "spherical", "free", "fixed"; false if unknown.
 bool parse_joint_type(std::string_view text, JointType& out);
 
+// A vector shorter than this (unitless, or metres) has no direction: a joint or arc axis that
+// short is zero, and two unit axes whose cross product is that short are parallel.
+constexpr double kMinAxisLength = 1e-9;
+
+// The colour of a shape whose model gives none: light grey, RGB in [0, 1].
+constexpr Vec3 kDefaultShapeColor{0.7, 0.7, 0.7};
+
 enum class ShapeType { kBox, kSphere, kEllipsoid, kCylinder, kCapsule };
 const char* shape_type_name(ShapeType type);
 
@@ -50,7 +57,7 @@ struct Shape {
   Vec3 from{0.0};    // cylinder, capsule: the ends of the axis segment in the body frame
   Vec3 to{0.0};
   Vec3 size{0.1};  // box: full extents; ellipsoid: semi-axes; sphere, cylinder, capsule: x = radius
-  Vec3 color{0.7, 0.7, 0.7};  // RGB in [0, 1]
+  Vec3 color = kDefaultShapeColor;  // RGB in [0, 1]
 
   // derived: the shape frame is centred on the primitive, cylinders and capsules along its z axis
   Rigid body_from_shape;

@@ -27,8 +27,6 @@
 namespace marionette::solvers {
 namespace {
 
-// Revolute axes this close to parallel (|a x b| for unit axes) count as a planar chain.
-constexpr double kParallelAxes = 1e-9;
 // Segments shorter than this (metres) have no direction.
 constexpr double kTinySegment = 1e-12;
 
@@ -153,7 +151,7 @@ Result<std::unique_ptr<Solver>> make_fabrik(const Skeleton& skeleton) {
         // at rest every frame is aligned with the world, and parallel hinges stay parallel
         if (revolute++ == 0)
           axis = skeleton.axis(j);
-        else if (norm(cross(axis, skeleton.axis(j))) > kParallelAxes)
+        else if (norm(cross(axis, skeleton.axis(j))) > kMinAxisLength)  // not parallel
           return make_error(who + ": revolute axes are not all parallel; fabrik needs a planar " +
                             "chain of hinges (or only spherical joints)");
         break;
