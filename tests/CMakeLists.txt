@@ -35,9 +35,11 @@ marionette_add_test(kinematics_tests LABELS kinematics LIBS marionette_kinematic
   kinematics/end_effectors_test.cpp
   kinematics/forward_kinematics_test.cpp
   kinematics/jacobian_test.cpp
+  kinematics/limit_locking_test.cpp
   kinematics/skeleton_test.cpp
   kinematics/solvers_test.cpp
 )
+target_include_directories(kinematics_tests PRIVATE ${MARIONETTE_KINEMATICS_PRIVATE_DIR})
 # its own binary: it replaces the global operator new to count allocations
 marionette_add_test(dls_alloc_test LABELS kinematics LIBS marionette_kinematics SOURCES
   kinematics/dls_alloc_test.cpp)

@@ -85,7 +85,7 @@ int run(const ParsedArgs& args, std::ostream& out, std::ostream& err) {
   const Vec3 points[3] = {{0, 0, 0}, {kPinSpread, 0, 0}, {0, kPinSpread, 0}};
 
   DlsSolver solver(s);
-  DlsSettings& settings = solver.settings();
+  SolverSettings& settings = solver.settings();
   settings.damping = model->damping;
   settings.tolerance = tolerance;
   settings.budget_ms = budget_ms;

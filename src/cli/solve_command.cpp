@@ -37,7 +37,7 @@ int run(const ParsedArgs& args, std::ostream& out, std::ostream& err) {
   const std::size_t n = static_cast<std::size_t>(s.dof_count());
 
   DlsSolver solver(s);
-  DlsSettings& settings = solver.settings();
+  SolverSettings& settings = solver.settings();
   settings.damping = model->damping;
   for (const std::string& text : args.all("pin")) {
     Result<Pin> pin = parse_pin(text, s);
@@ -118,7 +118,7 @@ int run(const ParsedArgs& args, std::ostream& out, std::ostream& err) {
     o.settings().tolerance = settings.tolerance;
     o.settings().max_iterations = settings.max_iterations;
     o.constraints() = solver.constraints();
-    o.weights() = solver.weights();
+    o.set_weights(solver.weights());
     if (const std::string why = o.unsupported(); !why.empty()) return bad(err, "--solver: " + why);
   }
 

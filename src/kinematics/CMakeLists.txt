@@ -7,9 +7,9 @@ marionette_add_layer(kinematics
   end_effectors.cpp
   forward_kinematics.cpp
   jacobian.cpp
+  limit_locking.cpp
   skeleton.cpp
   solvers/ccd.cpp
-  solvers/dls_solver.cpp
   solvers/fabrik.cpp
   solvers/jacobian_method.cpp
   solvers/pinv.cpp
@@ -18,3 +18,6 @@ marionette_add_layer(kinematics
   solvers/solver.cpp
   solvers/transpose.cpp
 )
+# the private headers (limit_locking.hpp, solvers/solver_internal.hpp) are this folder's; tests of
+# the layer reach them through MARIONETTE_KINEMATICS_PRIVATE_DIR
+set(MARIONETTE_KINEMATICS_PRIVATE_DIR ${CMAKE_CURRENT_SOURCE_DIR} CACHE INTERNAL "")

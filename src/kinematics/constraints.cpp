@@ -1,16 +1,10 @@
+// IK constraints' errors, Jacobian rows and row weights (constraints.hpp).
 #include "marionette/kinematics/constraints.hpp"
 
 #include <algorithm>
 #include <cmath>
 
 namespace marionette {
-
-namespace {
-
-// Default orientation-row length as a fraction of the character's size.
-constexpr double kOrientationLengthFraction = 0.1;
-
-}  // namespace
 
 double orientation_length(const Skeleton& skeleton, const OrientationPin& pin) {
   return pin.length > 0.0 ? pin.length
@@ -76,15 +70,6 @@ bool constraint_row_weights(const Constraints& c, double* weights) {
   for (const OrientationPin& o : c.orientations) put(o.weight, 3);
   if (c.com.enabled) put(c.com.weight, 2);
   return weighted;
-}
-
-double max_constraint_error(const Constraints& c, const double* errors) {
-  double worst = 0.0;
-  for (std::size_t i = 0; i < c.pins.size() + c.orientations.size(); ++i, errors += 3)
-    worst = std::max(
-        worst, std::sqrt(errors[0] * errors[0] + errors[1] * errors[1] + errors[2] * errors[2]));
-  if (c.com.enabled) worst = std::max(worst, std::hypot(errors[0], errors[1]));
-  return worst;
 }
 
 }  // namespace marionette

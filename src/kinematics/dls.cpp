@@ -10,11 +10,11 @@
 #include <chrono>
 #include <cmath>
 
+#include "limit_locking.hpp"
+
 namespace marionette {
 namespace {
 
-// Fraction of the character's size one step may ask a constraint to move (max_target_step = 0).
-constexpr double kAutoTargetStepFraction = 0.1;
 // Guard (Levenberg-Marquardt with Nielsen's damping update): after an accepted step with gain
 // ratio rho = actual / predicted error reduction, the extra damping is multiplied by
 // max(1/3, 1 - (2 rho - 1)^3); after an undone step by nu, and nu doubles. It stays within
@@ -26,10 +26,6 @@ constexpr double kMaxDampingScale = 1e12;
 // batch solve converges fast even at singular poses (Levenberg-Marquardt's lambda -> 0); the
 // interactive step keeps delta as a floor (the user's choice of smoothness).
 constexpr double kSolveMinDampingScale = 1e-6;
-// solve(): this many consecutive steps that move no DOF by more than kSettledJointStep (radians,
-// or metres) mean it has settled.
-constexpr int kSettledSteps = 10;
-constexpr double kSettledJointStep = 1e-12;
 // solve() with restarts: an attempt whose residual has not fallen by kStallImprovement (relative)
 // within kStallWindow steps has stalled and is abandoned for a new seed; the clock is read every
 // kClockEvery steps.
@@ -88,8 +84,8 @@ inline bool has_weights(const Constraints& c) {
 
 }  // namespace
 
-DlsSolver::DlsSolver(const Skeleton& skeleton) : skeleton_(skeleton) {
-  set_weights(std::vector<double>(skeleton.weights().begin(), skeleton.weights().end()));
+DlsSolver::DlsSolver(const Skeleton& skeleton) : Solver(skeleton) {
+  weights_changed();
   std::vector<double> rest(static_cast<std::size_t>(skeleton.dof_count()), 0.0);
   clamp_to_limits(skeleton, rest);
   set_rest_pose(std::move(rest));
@@ -99,8 +95,7 @@ void DlsSolver::set_rest_pose(std::vector<double> q) {
   rest_ = std::move(q);
 }
 
-void DlsSolver::set_weights(std::vector<double> weights) {
-  weights_ = std::move(weights);
+void DlsSolver::weights_changed() {
   inv_weights_.resize(weights_.size());
   unit_weights_ = true;
   for (std::size_t k = 0; k < weights_.size(); ++k) {
@@ -149,11 +144,6 @@ double DlsSolver::errors(const Pose& pose, bool one_pin) {
   const Vec3 e = pin.target - point_world(pose, pin.link, pin.p_body);
   error_[0] = e.x, error_[1] = e.y, error_[2] = e.z;
   return std::sqrt(std::max(0.0, dot(e, e)));  // as constraint_errors: a NaN error counts as 0
-}
-
-double DlsSolver::residual(const Pose& pose) {
-  error_.resize(static_cast<std::size_t>(constraints_.rows()));
-  return constraint_errors(skeleton_, pose, constraints_, error_.data());
 }
 
 bool DlsSolver::solve_three_rows(const double* jac, const double* jw, int n, double damping,
@@ -275,52 +265,27 @@ bool DlsSolver::solve_dense(const double* jac, int m, int n, const double* w, co
   return is_finite(dtheta, n);
 }
 
-bool DlsSolver::solve_with_locking(const std::vector<double>& q, double damping) {
+bool DlsSolver::solve_free(std::span<const int> free, double damping) {
+  // the free DOF's columns, weights and pull, compacted
   const int n = skeleton_.dof_count();
   const int m = ws_rows_;
-  std::fill(locked_.begin(), locked_.end(), 0);
-  for (;;) {
-    // lock the DOF that would cross a limit at it; their motion to it comes off dp
-    bool locked_any = false;
-    for (int k : skeleton_.limited_dofs()) {
-      if (locked_[k]) continue;
-      const double wanted = q[k] + dtheta_[k];
-      const double allowed = std::clamp(wanted, skeleton_.lower(k), skeleton_.upper(k));
-      if (allowed == wanted) continue;
-      locked_[k] = 1;
-      locked_any = true;
-      ++last_step_.locked;
-      dtheta_[k] = allowed - q[k];
-      for (int r = 0; r < m; ++r)
-        dp_[r] -= jacobian_[static_cast<std::size_t>(r * n + k)] * dtheta_[k];
-    }
-    if (!locked_any) return true;
-
-    // re-solve over the free DOF, on a compacted copy of their columns
-    free_.clear();
-    for (int k = 0; k < n; ++k)
-      if (!locked_[k]) free_.push_back(k);
-    const int nf = static_cast<int>(free_.size());
-    last_step_.free_dof = nf;
-    last_step_.under_determined = m <= nf;
-    if (nf == 0) return true;
-    bool unit = true;
-    for (int f = 0; f < nf; ++f) {
-      const int k = free_[f];
-      for (int r = 0; r < m; ++r)
-        compact_[r * nf + f] = jacobian_[static_cast<std::size_t>(r * n + k)];
-      compact_w_[f] = weights_[k];
-      compact_inv_w_[f] = inv_weights_[k];
-      compact_pull_[f] = pull_[k];
-      unit = unit && weights_[k] == 1.0;
-    }
-    const bool pull = settings_.rest_pull > 0.0;
-    if (!solve_dense(compact_.data(), m, nf, compact_w_.data(), compact_inv_w_.data(), unit,
-                     damping, pull ? compact_pull_.data() : nullptr, nullptr,
-                     compact_dtheta_.data()))
-      return false;
-    for (int f = 0; f < nf; ++f) dtheta_[free_[f]] = compact_dtheta_[f];
+  const int nf = static_cast<int>(free.size());
+  bool unit = true;
+  for (int f = 0; f < nf; ++f) {
+    const int k = free[f];
+    for (int r = 0; r < m; ++r)
+      compact_[r * nf + f] = jacobian_[static_cast<std::size_t>(r * n + k)];
+    compact_w_[f] = weights_[k];
+    compact_inv_w_[f] = inv_weights_[k];
+    compact_pull_[f] = pull_[k];
+    unit = unit && weights_[k] == 1.0;
   }
+  const bool pull = settings_.rest_pull > 0.0;
+  if (!solve_dense(compact_.data(), m, nf, compact_w_.data(), compact_inv_w_.data(), unit, damping,
+                   pull ? compact_pull_.data() : nullptr, nullptr, compact_dtheta_.data()))
+    return false;
+  for (int f = 0; f < nf; ++f) dtheta_[free[f]] = compact_dtheta_[f];
+  return true;
 }
 
 double DlsSolver::step(Pose& pose) {
@@ -329,6 +294,7 @@ double DlsSolver::step(Pose& pose) {
   if (m != ws_rows_ || n != ws_dof_) size_workspace(m, n);
   last_step_ = StepInfo{};
   last_step_.rows = m;
+  last_joint_step_ = 0.0;
   if (m == 0 || n == 0) return 0.0;
 
   // errors (weighted by their constraints' weights from here on), and dp scaled down so that no
@@ -340,9 +306,7 @@ double DlsSolver::step(Pose& pose) {
   if (weighted_rows)
     for (int r = 0; r < m; ++r) error_[r] *= row_weight_[r];
   const double error2 = squared_error(m);
-  const double cap = settings_.max_target_step > 0.0
-                         ? settings_.max_target_step
-                         : kAutoTargetStepFraction * skeleton_.characteristic_length();
+  const double cap = target_step_cap();
   const double dp_scale = worst > cap ? cap / worst : 1.0;
   for (int i = 0; i < m; ++i) dp_[i] = error_[i] * dp_scale;
   // the Jacobian; for one pin and unit joint weights its pass also sums the 3 x 3 J J^T
@@ -377,15 +341,16 @@ double DlsSolver::step(Pose& pose) {
                                    unit_weights_, damping, pull ? pull_.data() : nullptr, nullptr,
                                    dtheta_.data());
   if (solved && settings_.respect_limits) {
-    bool crosses = false;
-    for (int k : skeleton_.limited_dofs()) {
-      const double wanted = pose.q[k] + dtheta_[k];
-      crosses = crosses || wanted < skeleton_.lower(k) || wanted > skeleton_.upper(k);
-    }
-    if (crosses) {
-      solved = solve_with_locking(pose.q, damping);
+    const LimitLocking locking = lock_at_limits(
+        skeleton_, pose.q.data(), jacobian_.data(), m, dp_.data(), dtheta_.data(), locked_, free_,
+        [&](std::span<const int> free) { return solve_free(free, damping); });
+    if (locking.locked > 0) {
+      last_step_.locked = locking.locked;
+      last_step_.free_dof = n - locking.locked;
+      last_step_.under_determined = m <= last_step_.free_dof;
       jd_valid_ = false;  // locked DOF moved by other amounts than the solve's
     }
+    solved = locking.solved;
   }
   if (!solved) {
     // singular even with damping: stay put and damp harder next time
@@ -396,8 +361,8 @@ double DlsSolver::step(Pose& pose) {
   // cap the joint step; predict the error reduction of the linearised model for the gain ratio
   double biggest = 0.0;
   for (int k = 0; k < n; ++k) biggest = std::max(biggest, std::abs(dtheta_[k]));
-  const double shrink =
-      biggest > settings_.max_joint_step ? settings_.max_joint_step / biggest : 1.0;
+  const double max_step = joint_step_cap();
+  const double shrink = biggest > max_step ? max_step / biggest : 1.0;
   if (!jd_valid_)
     for (int r = 0; r < m; ++r)
       jd_[r] = dot(jacobian_.data() + static_cast<std::size_t>(r) * n, dtheta_.data(), n);
@@ -439,6 +404,7 @@ double DlsSolver::step(Pose& pose) {
   }
   last_step_.accepted = true;
   last_step_.max_joint_step = shrink * biggest;
+  last_joint_step_ = last_step_.max_joint_step;
   return reached;
 }
 
@@ -458,9 +424,7 @@ SolveResult DlsSolver::solve_once(Pose& pose, int max_iterations,
   while (result.residual > settings_.tolerance && result.iterations < max_iterations) {
     result.residual = step(pose);
     ++result.iterations;
-    // settled: the joints stopped moving
-    still = last_step_.max_joint_step <= kSettledJointStep ? still + 1 : 0;
-    if (still >= kSettledSteps) break;
+    if (settled(last_joint_step_, still)) break;
     if (deadline) {
       // stalled (too little progress to be worth the time), or out of time
       if (result.iterations % kStallWindow == 0) {

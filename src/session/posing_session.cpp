@@ -488,7 +488,7 @@ void PosingSession::step_solver() {
   }
   // the other solver works on the same pins, weights and damping
   other_solver_->constraints() = c;
-  other_solver_->weights() = solver_->weights();
+  other_solver_->set_weights(solver_->weights());
   other_solver_->settings().damping = damping();
   residual_ = other_solver_->step(pose_);
 }

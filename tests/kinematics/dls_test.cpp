@@ -223,7 +223,7 @@ TEST(Dls, WeightsSplitAMoveInTheInverseRatio) {
   for (const auto& [w1, w2] : {std::pair{1.0, 1.0}, {1.0, 4.0}, {10.0, 1.0}, {3.0, 7.0}}) {
     DlsSolver solver(s);
     solver.settings().damping = 1e-4;
-    solver.set_weights({w1, w2});
+    solver.set_weights(std::vector<double>{w1, w2});
     Pose pose(s);
     forward_kinematics(s, pose);
     const Vec3 target = point_world(pose, tip, {1, 0, 0}) + Vec3(0, 1e-4, 0);

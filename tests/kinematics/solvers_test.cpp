@@ -314,7 +314,9 @@ TEST(Solvers, HeavyJointMovesLessWhereWeightsAreHonoured) {
       auto solver = std::move(make_solver(name, s)).value();
       solver->settings().tolerance = kWeightsTolerance;
       solver->settings().max_iterations = iteration_cap(name);
-      solver->weights()[0] = heavy ? 20.0 : 1.0;
+      std::vector<double> w = solver->weights();
+      w[0] = heavy ? 20.0 : 1.0;
+      solver->set_weights(w);
       solver->constraints().pins = {pin};
       Pose pose = bent_start(s);
       const SolveResult r = solver->solve(pose);
@@ -341,6 +343,42 @@ TEST(Solvers, JacobianMethodsHoldTheCentreOfMass) {
               kMinConvergedFraction * kTrials)
         << what;
     EXPECT_TRUE(solver->unsupported().empty());
+  }
+}
+
+TEST(Solvers, HonourAnOrientationPinOrSayTheyCannot) {
+  // chain10's tip held at its orientation at a random pose (reachable): every method either
+  // turns it there, the true angle going to ~0, or says through unsupported() that it cannot
+  constexpr double kHeldAngle = 1e-4;  // radians: what "honours" means here
+  constexpr double kStartAngle = 0.1;  // radians: the start is this far off at least
+  const Model m = test::load_bundled("chain10.model");
+  const Skeleton& s = m.skeleton;
+  const int tip = s.find_link("link10");
+  std::mt19937 rng(11);
+  Pose goal(s);
+  goal.q = test::random_q(s, rng, 1.5, kOnePinFraction);
+  clamp_to_limits(s, goal.q);
+  forward_kinematics(s, goal);
+  const Mat3 held = goal.world_from_body[tip].rotation;
+  const auto angle_off = [&](const Pose& pose) {
+    return norm(log_so3(held * glm::transpose(pose.world_from_body[tip].rotation)));
+  };
+  for (std::string_view name : solver_names()) {
+    Result<std::unique_ptr<Solver>> made = make_solver(name, s);
+    ASSERT_TRUE(made.ok()) << name << ": " << made.error();
+    Solver& solver = **made;
+    solver.constraints().orientations = {{tip, held, 0.0}};
+    if (const std::string why = solver.unsupported(); !why.empty()) {
+      EXPECT_NE(why.find("orientation"), std::string::npos) << name << ": " << why;
+      continue;
+    }
+    solver.settings().tolerance = kReachedTolerance;
+    solver.settings().max_iterations = iteration_cap(name);
+    Pose pose = bent_start(s);
+    ASSERT_GT(angle_off(pose), kStartAngle) << name;
+    const SolveResult r = solver.solve(pose);
+    EXPECT_TRUE(r.converged) << name << " residual " << r.residual;
+    EXPECT_LT(angle_off(pose), kHeldAngle) << name;
   }
 }
 

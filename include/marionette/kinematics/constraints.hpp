@@ -17,6 +17,11 @@
 
 namespace marionette {
 
+// An orientation pin's default length (OrientationPin::length = 0), as a fraction of
+// Skeleton::characteristic_length(): one radian of error then counts as much as this share of the
+// character's size of position error.
+constexpr double kOrientationLengthFraction = 0.1;
+
 // Every constraint has a weight (> 0, default 1) that scales its rows in the least-squares
 // problem, so the solver minimises sum_c weight_c^2 |e_c|^2 (+ damping). Residuals and tolerances
 // are always of the unweighted errors.
@@ -33,7 +38,7 @@ struct Pin {
 struct OrientationPin {
   int link = 0;
   Mat3 target{1.0};
-  double length = 0.0;  // metres per radian; 0 = 0.1 * skeleton.characteristic_length()
+  double length = 0.0;  // metres per radian; 0 = kOrientationLengthFraction * character size
   double weight = 1.0;
 };
 
@@ -65,15 +70,13 @@ bool constraint_row_weights(const Constraints& c, double* weights);
 double orientation_length(const Skeleton& skeleton, const OrientationPin& pin);
 
 // Writes rows() errors (target - current) and returns the largest Euclidean error of a single
-// constraint (as max_constraint_error). Needs forward kinematics done for the pose.
+// constraint (a pin's 3 rows, the COM's 2 rows), metres; a NaN error counts as 0. Needs forward
+// kinematics done for the pose.
 double constraint_errors(const Skeleton& skeleton, const Pose& pose, const Constraints& c,
                          double* errors);
 
 // Writes the rows() x N Jacobian (row-major). Needs forward kinematics done for the pose.
 void constraint_jacobian(const Skeleton& skeleton, const Pose& pose, const Constraints& c,
                          ComScratch& scratch, double* jacobian);
-
-// The largest Euclidean error of a single constraint (a pin's 3 rows, the COM's 2 rows), metres.
-double max_constraint_error(const Constraints& c, const double* errors);
 
 }  // namespace marionette

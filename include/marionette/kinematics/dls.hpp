@@ -29,24 +29,12 @@
 
 #include <chrono>
 #include <cstdint>
+#include <span>
 #include <vector>
 
-#include "marionette/kinematics/constraints.hpp"
+#include "marionette/kinematics/solvers.hpp"
 
 namespace marionette {
-
-struct DlsSettings {
-  double damping = 1e-3;         // delta, length^2
-  double max_target_step = 0.0;  // metres per step; 0 = 0.1 * skeleton.characteristic_length()
-  double max_joint_step = 0.25;  // radians (or metres for prismatic DOF) per step, per DOF
-  int max_iterations = 1000;     // solve(): steps over all attempts
-  double tolerance = 1e-9;       // metres: solve() stops when every constraint is this close
-  bool respect_limits = true;
-  bool adaptive_damping = true;  // the error-never-grows guard described above
-  double rest_pull = 0.0;        // g: fraction of (q_rest - q) pulled per step; 0 = off
-  bool restarts = true;          // solve(): random restarts when stalled
-  double budget_ms = 5.0;        // solve(): time budget for restarts, milliseconds
-};
 
 // What the last step() did, for tests and the window's panel.
 struct StepInfo {
@@ -58,25 +46,17 @@ struct StepInfo {
   double max_joint_step = 0.0;    // largest |change| of a DOF (0 if not accepted)
 };
 
-struct SolveResult {
-  bool converged = false;
-  int iterations = 0;     // steps, over all attempts
-  double residual = 0.0;  // largest constraint error, metres
-  int attempts = 1;       // 1 + the number of random restarts
-};
-
-class DlsSolver {
+// The Solver "dls". Its settings are SolverSettings (solvers.hpp); max_joint_step 0 means
+// kDefaultMaxJointStep. Honours pins, orientation pins, the COM, joint weights and limits.
+class DlsSolver final : public Solver {
  public:
+  // The per-DOF cap of a step when settings().max_joint_step is 0, radians (metres for a slide).
+  static constexpr double kDefaultMaxJointStep = 0.25;
+
   // The solver keeps a reference to the skeleton, which must outlive it.
   explicit DlsSolver(const Skeleton& skeleton);
 
-  DlsSettings& settings() { return settings_; }
-  const DlsSettings& settings() const { return settings_; }
-  Constraints& constraints() { return constraints_; }
-  const Constraints& constraints() const { return constraints_; }
-  // Per-DOF weights w_k (> 0), initially the skeleton's. set_weights needs dof_count() of them.
-  const std::vector<double>& weights() const { return weights_; }
-  void set_weights(std::vector<double> weights);
+  const char* name() const override { return "dls"; }
 
   // The pose the rest pull draws redundant DOF toward (default: q = 0 clamped into the limits).
   const std::vector<double>& rest_pose() const { return rest_; }
@@ -86,19 +66,20 @@ class DlsSolver {
   // after Pose's constructor, forward_kinematics or a previous step) and leaves it current.
   // Returns the largest constraint error after the step. Allocates nothing once warmed up for a
   // given number of constraints.
-  double step(Pose& pose);
+  double step(Pose& pose) override;
 
   // Steps until the residual is within tolerance (converged), the iteration cap is reached, or
   // the joints stop moving (settled: converged = false); then, with restarts on, tries random
   // seeds within the time budget. Leaves the best pose found. Same expectations as step().
-  SolveResult solve(Pose& pose);
-
-  // The largest constraint error for the pose as it is (forward kinematics current).
-  double residual(const Pose& pose);
+  SolveResult solve(Pose& pose) override;
 
   // Extra damping factor of the guard (1 = the user's delta), for display.
   double damping_scale() const { return damping_scale_; }
   const StepInfo& last_step() const { return last_step_; }
+
+ protected:
+  void weights_changed() override;
+  double default_max_joint_step() const override { return kDefaultMaxJointStep; }
 
  private:
   void size_workspace(int rows, int dof);
@@ -112,25 +93,21 @@ class DlsSolver {
   // jw = J W^-1 (jac itself for unit weights).
   bool solve_three_rows(const double* jac, const double* jw, int n, double damping,
                         const double* pull, const double* gram, double* dtheta);
+  // solve_dense over the DOF `free` only (a compacted copy of their columns), into dtheta_
+  bool solve_free(std::span<const int> free, double damping);
   using Clock = std::chrono::steady_clock;
   // One run of the step loop (no restarts), at most max_iterations steps; with a deadline it also
   // stops when out of time or stalled (see dls.cpp).
   SolveResult solve_once(Pose& pose, int max_iterations, const Clock::time_point* deadline);
   // A random pose within the joint limits (unlimited angles in [-pi, pi], free translations kept).
   void randomize(std::vector<double>& q);
-  // Locks the DOF that dtheta_ would take past a limit and re-solves for the others until none
-  // would; false if a re-solve fails.
-  bool solve_with_locking(const std::vector<double>& q, double damping);
   double squared_error(int rows) const;
   // constraint_errors into error_ (the largest error); one_pin: the constraints are one pin
   double errors(const Pose& pose, bool one_pin);
   // the guard's answer to an undone step: damp harder next time
   void reject_step();
 
-  const Skeleton& skeleton_;
-  DlsSettings settings_;
-  Constraints constraints_;
-  std::vector<double> weights_, inv_weights_, rest_;
+  std::vector<double> inv_weights_, rest_;
   bool unit_weights_ = true;
   double damping_scale_ = 1.0;
   double min_damping_scale_ = 1.0;  // the guard's floor: 1 in step(), lower inside solve()

@@ -57,8 +57,7 @@ class CcdSolver final : public Solver {
     const int n = skeleton_.dof_count();
     q_before_.assign(pose.q.begin(), pose.q.end());
     const double w_min = n > 0 ? *std::min_element(weights_.begin(), weights_.end()) : 1.0;
-    const double cap =
-        settings_.max_joint_step > 0.0 ? settings_.max_joint_step : kDefaultMaxJointStep;
+    const double cap = joint_step_cap();
     const bool limits = settings_.respect_limits;
 
     for (int j = skeleton_.joint_count() - 1; j >= 0; --j) {
@@ -117,6 +116,7 @@ class CcdSolver final : public Solver {
   }
 
  private:
+  double default_max_joint_step() const override { return kDefaultMaxJointStep; }
   // w_l (p_l - o) and w_l (t_l - o) for the pins joint j carries (w_l their weights); false if
   // none
   bool gather(const Pose& pose, int j) {

@@ -113,6 +113,7 @@ class FabrikSolver final : public Solver {
   }
 
  private:
+  double default_max_joint_step() const override { return 0.0; }  // none: it is not used
   // p without its component along the chain's axis (planar chains); p itself otherwise
   Vec3 project(const Vec3& p) const { return planar_ ? p - dot(axis_, p) * axis_ : p; }
 

@@ -6,12 +6,14 @@
 //   phi   = direction(J', e)                                       the method itself
 //   dtheta = W^(-1/2) phi;  DOFs that would cross a limit are clamped there and locked, e loses
 //            their contribution (e -= J_k dtheta_k), and the others are solved again
+//            (limit_locking.hpp, the loop dls uses too)
 //   dtheta *= min(1, max_joint_step / max_k |dtheta_k|)
 // No error-decrease guard (dls has one): these are the published methods, jitter and all. A step
 // with a non-finite number in it is not applied.
 #include <algorithm>
 #include <cmath>
 
+#include "../limit_locking.hpp"
 #include "solver_internal.hpp"
 
 namespace marionette::solvers {
@@ -33,7 +35,7 @@ double JacobianMethod::step(Pose& pose) {
   dtheta_.assign(un, 0.0);
   q_before_.resize(un);
   inv_sqrt_w_.resize(un);
-  locked_.assign(un, 0);
+  locked_.resize(un);
   free_.reserve(un);
   blocks_.clear();
   blocks_.reserve(constraints_.pins.size() + constraints_.orientations.size() + 2);
@@ -45,8 +47,8 @@ double JacobianMethod::step(Pose& pose) {
   if (m == 0 || n == 0) return 0.0;
 
   // errors, each constraint's clamped to the per-step cap
-  constraint_errors(skeleton_, pose, constraints_, error_.data());
-  const double cap = target_step_cap(settings_, skeleton_);
+  const double before = constraint_errors(skeleton_, pose, constraints_, error_.data());
+  const double cap = target_step_cap();
   for (std::size_t c = 0; c + 1 < blocks_.size(); ++c) {
     double norm2 = 0.0;
     for (int r = blocks_[c]; r < blocks_[c + 1]; ++r) norm2 += error_[r] * error_[r];
@@ -65,48 +67,36 @@ double JacobianMethod::step(Pose& pose) {
         jacobian_[static_cast<std::size_t>(r) * un + k] *= row_weights_[r];
     }
 
-  // the method over the free DOF; lock DOFs that would cross a limit and solve again
+  // the method over every DOF; lock DOFs that would cross a limit and solve again for the others
   const double* q = pose.q.data();
-  for (;;) {
-    free_.clear();
-    for (int k = 0; k < n; ++k)
-      if (!locked_[k]) free_.push_back(k);
-    if (free_.empty()) break;
-    const int nf = static_cast<int>(free_.size());
+  const auto solve_free = [&](std::span<const int> free) {
+    const int nf = static_cast<int>(free.size());
     for (int r = 0; r < m; ++r)
       for (int i = 0; i < nf; ++i)
         scaled_[static_cast<std::size_t>(r) * nf + i] =
-            jacobian_[static_cast<std::size_t>(r) * un + free_[i]] * inv_sqrt_w_[free_[i]];
+            jacobian_[static_cast<std::size_t>(r) * un + free[i]] * inv_sqrt_w_[free[i]];
     if (!direction(scaled_.data(), m, nf, dp_.data(), phi_.data())) {
-      for (int k : free_) dtheta_[k] = 0.0;
-      break;
+      for (int k : free) dtheta_[k] = 0.0;  // no step for these
+      return false;
     }
-    for (int i = 0; i < nf; ++i) dtheta_[free_[i]] = phi_[i] * inv_sqrt_w_[free_[i]];
-    if (!settings_.respect_limits) break;
-    bool locked_any = false;
-    for (int k : free_) {
-      const double wanted = q[k] + dtheta_[k];
-      const double allowed = std::clamp(wanted, skeleton_.lower(k), skeleton_.upper(k));
-      if (allowed == wanted) continue;
-      locked_[k] = 1;
-      locked_any = true;
-      dtheta_[k] = allowed - q[k];
-      for (int r = 0; r < m; ++r)
-        dp_[r] -= jacobian_[static_cast<std::size_t>(r) * un + k] * dtheta_[k];
-    }
-    if (!locked_any) break;
-  }
+    for (int i = 0; i < nf; ++i) dtheta_[free[i]] = phi_[i] * inv_sqrt_w_[free[i]];
+    return true;
+  };
+  free_.clear();
+  for (int k = 0; k < n; ++k) free_.push_back(k);
+  if (solve_free(free_) && settings_.respect_limits)
+    lock_at_limits(skeleton_, q, jacobian_.data(), m, dp_.data(), dtheta_.data(), locked_, free_,
+                   solve_free);
 
   // the per-DOF cap; nothing non-finite gets through
-  const double max_step =
-      settings_.max_joint_step > 0.0 ? settings_.max_joint_step : default_max_joint_step();
+  const double max_step = joint_step_cap();
   double biggest = 0.0;
   bool finite = true;
   for (int k = 0; k < n; ++k) {
     finite = finite && std::isfinite(dtheta_[k]);
     biggest = std::max(biggest, std::abs(dtheta_[k]));
   }
-  if (!finite) return max_constraint_error(constraints_, error_.data());
+  if (!finite) return before;
   const double scale = max_step > 0.0 && biggest > max_step ? max_step / biggest : 1.0;
 
   // apply and redo forward kinematics
@@ -117,8 +107,7 @@ double JacobianMethod::step(Pose& pose) {
   forward_kinematics(skeleton_, pose);
   for (int k = 0; k < n; ++k)
     last_joint_step_ = std::max(last_joint_step_, std::abs(pose.q[k] - q_before_[k]));
-  constraint_errors(skeleton_, pose, constraints_, error_.data());
-  return max_constraint_error(constraints_, error_.data());
+  return constraint_errors(skeleton_, pose, constraints_, error_.data());
 }
 
 }  // namespace marionette::solvers

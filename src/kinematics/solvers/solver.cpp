@@ -1,15 +1,12 @@
-// The Solver interface's shared parts: solve() as a loop of step(), the residual, and make_solver.
+// The Solver interface's shared parts: solve() as a loop of step(), the residual, the weights,
+// and make_solver.
 #include <array>
 
+#include "marionette/kinematics/dls.hpp"
 #include "solver_internal.hpp"
 
 namespace marionette {
 namespace {
-
-// solve(): this many consecutive steps that move no DOF by more than kSettledJointStep (radians,
-// or metres) mean it has settled (the same rule as DlsSolver::solve).
-constexpr int kSettledSteps = 10;
-constexpr double kSettledJointStep = 1e-12;
 
 constexpr std::array<std::string_view, 6> kSolverNames = {"dls",  "transpose", "pinv",
                                                           "sdls", "ccd",       "fabrik"};
@@ -19,10 +16,14 @@ constexpr std::array<std::string_view, 6> kSolverNames = {"dls",  "transpose", "
 Solver::Solver(const Skeleton& skeleton)
     : skeleton_(skeleton), weights_(skeleton.weights().begin(), skeleton.weights().end()) {}
 
+void Solver::set_weights(std::span<const double> weights) {
+  weights_.assign(weights.begin(), weights.end());
+  weights_changed();
+}
+
 double Solver::residual(const Pose& pose) {
   residual_errors_.resize(static_cast<std::size_t>(constraints_.rows()));
-  constraint_errors(skeleton_, pose, constraints_, residual_errors_.data());
-  return max_constraint_error(constraints_, residual_errors_.data());
+  return constraint_errors(skeleton_, pose, constraints_, residual_errors_.data());
 }
 
 SolveResult Solver::solve(Pose& pose) {
@@ -33,8 +34,7 @@ SolveResult Solver::solve(Pose& pose) {
   while (result.residual > settings_.tolerance && result.iterations < settings_.max_iterations) {
     result.residual = step(pose);
     ++result.iterations;
-    still = last_joint_step_ <= kSettledJointStep ? still + 1 : 0;
-    if (still >= kSettledSteps) break;
+    if (settled(last_joint_step_, still)) break;
   }
   result.converged = result.residual <= settings_.tolerance;
   return result;
@@ -45,7 +45,11 @@ std::span<const std::string_view> solver_names() {
 }
 
 Result<std::unique_ptr<Solver>> make_solver(std::string_view name, const Skeleton& skeleton) {
-  if (name == "dls") return solvers::make_dls(skeleton);
+  if (name == "dls") {
+    auto dls = std::make_unique<DlsSolver>(skeleton);
+    dls->settings().restarts = false;  // so that results do not depend on timing
+    return std::unique_ptr<Solver>(std::move(dls));
+  }
   if (name == "transpose") return solvers::make_transpose(skeleton);
   if (name == "pinv") return solvers::make_pinv(skeleton);
   if (name == "sdls") return solvers::make_sdls(skeleton);
@@ -56,13 +60,4 @@ Result<std::unique_ptr<Solver>> make_solver(std::string_view name, const Skeleto
   return make_error("unknown solver '" + std::string(name) + "' (solvers: " + known + ")");
 }
 
-namespace solvers {
-
-double target_step_cap(const SolverSettings& settings, const Skeleton& skeleton) {
-  return settings.max_target_step > 0.0
-             ? settings.max_target_step
-             : kAutoTargetStepFraction * skeleton.characteristic_length();
-}
-
-}  // namespace solvers
 }  // namespace marionette

@@ -1,5 +1,6 @@
-// Inside the solvers: the factories make_solver dispatches to, and the step the Jacobian methods
-// (transpose, pinv, sdls) share. See solvers.hpp for what each honours.
+// Inside the solvers: the factories make_solver dispatches to (dls is built in solver.cpp), and
+// the step the Jacobian methods (transpose, pinv, sdls) share. See solvers.hpp for what each
+// honours.
 #pragma once
 
 #include <memory>
@@ -11,17 +12,12 @@
 
 namespace marionette::solvers {
 
-std::unique_ptr<Solver> make_dls(const Skeleton& skeleton);
 std::unique_ptr<Solver> make_transpose(const Skeleton& skeleton);
 std::unique_ptr<Solver> make_pinv(const Skeleton& skeleton);
 std::unique_ptr<Solver> make_sdls(const Skeleton& skeleton);
 std::unique_ptr<Solver> make_ccd(const Skeleton& skeleton);
 // An error message if FABRIK does not apply to the skeleton.
 Result<std::unique_ptr<Solver>> make_fabrik(const Skeleton& skeleton);
-
-// Fraction of the character's size one step may ask a constraint to move (max_target_step = 0).
-constexpr double kAutoTargetStepFraction = 0.1;
-double target_step_cap(const SolverSettings& settings, const Skeleton& skeleton);
 
 // Geometry shared by the point-moving methods (ccd, fabrik).
 //
@@ -53,8 +49,6 @@ class JacobianMethod : public Solver {
   // Writes phi (nf values) for the m x nf row-major J' and the m errors e; false if it cannot
   // (the step is then not taken). blocks() gives the rows of each constraint.
   virtual bool direction(const double* jp, int m, int nf, const double* e, double* phi) = 0;
-  // The per-DOF cap in radians when settings().max_joint_step is 0 (0 = no cap).
-  virtual double default_max_joint_step() const = 0;
   // Constraint c owns rows [blocks()[c], blocks()[c + 1]).
   const std::vector<int>& blocks() const { return blocks_; }
 
