@@ -103,6 +103,8 @@ TEST(Dls, UnreachableTargetSettlesAtClosestPose) {
   for (double damping : {1e-6, 1e-3, 1e-1}) {
     DlsSolver solver(s);
     solver.settings().damping = damping;
+    // no restarts: their time budget would cut the solve short on a loaded machine
+    solver.settings().restarts = false;
     solver.constraints().pins.push_back({fore, {0.7, 0, 0}, {3.0, 0, 1.0}});
     Pose pose(s);
     pose.q = {0.3, 0.4};
