@@ -16,6 +16,7 @@
 
 namespace marionette {
 
+// What lock_at_limits did.
 struct LimitLocking {
   bool solved = true;  // false if a re-solve failed (dtheta of the free DOF is then unspecified)
   int locked = 0;      // DOF locked at a limit
