@@ -27,8 +27,6 @@
 namespace marionette::solvers {
 namespace {
 
-// Revolute axes this close to parallel (|a x b| for unit axes) count as a planar chain.
-constexpr double kParallelAxes = 1e-9;
 // Segments shorter than this (metres) have no direction.
 constexpr double kTinySegment = 1e-12;
 
@@ -115,6 +113,7 @@ class FabrikSolver final : public Solver {
   }
 
  private:
+  double default_max_joint_step() const override { return 0.0; }  // none: it is not used
   // p without its component along the chain's axis (planar chains); p itself otherwise
   Vec3 project(const Vec3& p) const { return planar_ ? p - dot(axis_, p) * axis_ : p; }
 
@@ -153,7 +152,7 @@ Result<std::unique_ptr<Solver>> make_fabrik(const Skeleton& skeleton) {
         // at rest every frame is aligned with the world, and parallel hinges stay parallel
         if (revolute++ == 0)
           axis = skeleton.axis(j);
-        else if (norm(cross(axis, skeleton.axis(j))) > kParallelAxes)
+        else if (norm(cross(axis, skeleton.axis(j))) > kMinAxisLength)  // not parallel
           return make_error(who + ": revolute axes are not all parallel; fabrik needs a planar " +
                             "chain of hinges (or only spherical joints)");
         break;
