@@ -78,7 +78,7 @@ bool Parser::parse_joint_line(PendingJoint& j) {
     if (!once(j.axis_given)) return false;
     if (!want_values(key, 3, "3 numbers x y z")) return false;
     if (!vec3_at(1, d.axis, false, "an axis component")) return false;
-    if (norm(d.axis) < 1e-9) return fail("axis has zero length");
+    if (norm(d.axis) < kMinAxisLength) return fail("axis has zero length");
     return true;
   }
   if (key == "limit") {

@@ -37,7 +37,7 @@ struct PendingJoint {
   bool limit_given = false;
   bool weight_given = false;
   bool link_given = false;
-  Vec3 color{0.7, 0.7, 0.7};
+  Vec3 color = kDefaultShapeColor;
 };
 
 class Parser {

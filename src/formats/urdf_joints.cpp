@@ -68,7 +68,7 @@ bool UrdfParser::parse_joint(const XMLElement* e) {
   if (j.type != JointType::kFixed) {
     if (const XMLElement* axis = e->FirstChildElement("axis")) {
       if (!vec3_attribute(axis, "xyz", j.axis, true)) return false;
-      if (norm(j.axis) < 1e-9)
+      if (norm(j.axis) < kMinAxisLength)
         return fail(axis->GetLineNum(),
                     "<axis xyz> of joint " + in_quotes(j.name) + " has zero length");
     }

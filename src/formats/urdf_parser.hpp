@@ -25,9 +25,6 @@ namespace marionette::urdf {
 using tinyxml2::XMLDocument;
 using tinyxml2::XMLElement;
 
-// The colour of shapes without a material (URDF readers draw them grey).
-inline const Vec3 kDefaultColor{0.7, 0.7, 0.7};
-
 inline std::string in_quotes(std::string_view s) {
   return quoted(s);
 }
@@ -40,8 +37,8 @@ struct Visual {
   Geometry geometry = Geometry::kBox;
   Vec3 size{0.0};  // box: full extents
   double radius = 0.0, length = 0.0;
-  Vec3 color = kDefaultColor;
-  bool has_color = false;  // from a material (else kDefaultColor)
+  Vec3 color = kDefaultShapeColor;
+  bool has_color = false;  // from a material (else kDefaultShapeColor: URDF readers draw them grey)
 };
 
 struct UrdfLink {
@@ -68,7 +65,7 @@ struct UrdfJoint {
 
 struct Material {
   bool has_color = false;
-  Vec3 color = kDefaultColor;
+  Vec3 color = kDefaultShapeColor;
 };
 
 // Marionette's joints as the frame baking makes them from the links in tree order, with what the
