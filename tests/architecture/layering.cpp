@@ -3,7 +3,6 @@
 
 #include <algorithm>
 #include <fstream>
-#include <regex>
 #include <sstream>
 
 namespace marionette::architecture {
@@ -40,6 +39,30 @@ std::vector<std::string> words(const std::string& text) {
   return out;
 }
 
+// The quoted file name of an `#include "..."` line, or "" if the line is not one.
+std::string quoted_include(const std::string& line) {
+  std::size_t i = line.find_first_not_of(" \t");
+  if (i == std::string::npos || line[i] != '#') return "";
+  i = line.find_first_not_of(" \t", i + 1);
+  if (i == std::string::npos || line.compare(i, 7, "include") != 0) return "";
+  i = line.find_first_not_of(" \t", i + 7);
+  if (i == std::string::npos || line[i] != '"') return "";
+  const std::size_t end = line.find('"', i + 1);
+  return end == std::string::npos ? "" : line.substr(i + 1, end - i - 1);
+}
+
+// "marionette/LAYER/x.hpp" -> LAYER, else "".
+std::string public_layer(const std::string& target) {
+  const std::string prefix = "marionette/";
+  if (target.rfind(prefix, 0) != 0) return "";
+  const std::size_t slash = target.find('/', prefix.size());
+  if (slash == std::string::npos || target.find('/', slash + 1) != std::string::npos) return "";
+  const std::string layer = target.substr(prefix.size(), slash - prefix.size());
+  for (const char c : layer)
+    if (!(c >= 'a' && c <= 'z') && c != '_') return "";
+  return layer;
+}
+
 std::string join(const std::set<std::string>& items) {
   std::string out;
   for (const std::string& s : items) out += (out.empty() ? "" : " ") + s;
@@ -61,10 +84,11 @@ LayerTable parse_layer_table(const std::string& cmake_text, std::vector<std::str
   }
   const std::size_t end = cmake_text.find(')', start);
   const std::string body = cmake_text.substr(start, end - start);
-  const std::regex row("\"([^\"]*)\"");
-  for (auto it = std::sregex_iterator(body.begin(), body.end(), row); it != std::sregex_iterator();
-       ++it) {
-    const std::string text = (*it)[1];
+  for (std::size_t open = body.find('"'); open != std::string::npos;) {
+    const std::size_t close = body.find('"', open + 1);
+    if (close == std::string::npos) break;
+    const std::string text = body.substr(open + 1, close - open - 1);
+    open = body.find('"', close + 1);
     const std::size_t colon = text.find(':');
     const std::vector<std::string> name = words(text.substr(0, colon));
     if (colon == std::string::npos || name.size() != 1) {
@@ -106,8 +130,6 @@ std::vector<Violation> check_includes(
     const std::map<std::string, std::set<std::string>>& private_headers) {
   std::set<std::string> paths;
   for (const SourceFile& f : files) paths.insert(f.path);
-  const std::regex include_line(R"re(^\s*#\s*include\s*"([^"]+)")re");
-  const std::regex public_header(R"(^marionette/([a-z_]+)/[^/]+$)");
   std::vector<Violation> out;
   for (const SourceFile& f : files) {
     const std::optional<std::string> from = layer_of(f.path);
@@ -122,13 +144,10 @@ std::vector<Violation> check_includes(
     int line_number = 0;
     for (std::string line; std::getline(in, line);) {
       ++line_number;
-      std::smatch m;
-      if (!std::regex_search(line, m, include_line)) continue;
-      const std::string target = m[1];
+      const std::string target = quoted_include(line);
+      if (target.empty()) continue;
       const std::string where = f.path + ":" + std::to_string(line_number) + ": ";
-      std::smatch pm;
-      if (std::regex_match(target, pm, public_header)) {
-        const std::string to = pm[1];
+      if (const std::string to = public_layer(target); !to.empty()) {
         if (!table.has(to)) {
           out.push_back({where + "includes \"" + target + "\" of '" + to + "', not a layer"});
         } else if (test ? !test_allows(table, *from, to) : !table.allows(*from, to)) {
@@ -158,13 +177,13 @@ std::vector<Violation> check_includes(
 std::vector<std::string> unused_arrows(const LayerTable& table,
                                        const std::vector<SourceFile>& files) {
   std::map<std::string, std::set<std::string>> used;
-  const std::regex include_public(R"re(#\s*include\s*"marionette/([a-z_]+)/)re");
   for (const SourceFile& f : files) {
     const std::optional<std::string> from = layer_of(f.path);
     if (!from || is_test(f.path)) continue;
-    for (auto it = std::sregex_iterator(f.text.begin(), f.text.end(), include_public);
-         it != std::sregex_iterator(); ++it)
-      used[*from].insert((*it)[1]);
+    std::istringstream in(f.text);
+    for (std::string line; std::getline(in, line);)
+      if (const std::string to = public_layer(quoted_include(line)); !to.empty())
+        used[*from].insert(to);
   }
   std::vector<std::string> out;
   for (const std::string& layer : table.order)
