@@ -3,6 +3,7 @@
 # give the links.
 marionette_add_layer(formats
   bone_geometry.cpp
+  bvh_euler.cpp
   bvh_export.cpp
   bvh_import.cpp
   clip_file.cpp

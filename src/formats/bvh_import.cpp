@@ -21,6 +21,10 @@ namespace {
 
 // A file with more joints than this is rejected rather than built (as in model files).
 constexpr int kMaxJoints = 100000;
+// A MOTION section may have up to this many frame lines more or fewer than 'Frames:' declares
+// (extra lines are checked, then ignored; missing frames are dropped), as Blender reads such
+// files; a larger mismatch is an error.
+constexpr int kFrameCountSlack = 5;
 constexpr double kRadiansPerDegree = kPi / 180.0;
 // Rest heights (file units) up to which a file is taken as metres, then as centimetres.
 constexpr double kMetresUpTo = 3.0;
@@ -408,9 +412,11 @@ class BvhParser {
 
   // one line of MOTION data: a frame, one value per channel
   bool frame_line() {
-    if (frame_index_ >= frames_)
+    const bool extra = frame_index_ >= frames_;
+    if (frame_index_ >= frames_ + kFrameCountSlack)
       return fail("more frame lines than 'Frames: " + std::to_string(frames_) + "' (line " +
-                  std::to_string(frames_line_) + ") declares (frame count mismatch)");
+                  std::to_string(frames_line_) + ") declares, by more than " +
+                  std::to_string(kFrameCountSlack) + " (frame count mismatch)");
     const std::string frame = "frame " + std::to_string(frame_index_ + 1);
     if (tok_.size() != static_cast<std::size_t>(value_count_))
       return fail(frame + " has " + std::to_string(tok_.size()) + " values, expected " +
@@ -423,7 +429,8 @@ class BvhParser {
                     ": expected a number, got " + in_quotes(tok_[i]) + out_of_range(v));
       values_[i] = *v;
     }
-    add_key();
+    // a line past the declared count is checked like a frame, then left out
+    if (!extra) add_key();
     ++frame_index_;
     return true;
   }
@@ -502,11 +509,17 @@ class BvhParser {
       case State::kFrameTime:
         return fail("expected 'Frame Time: SECONDS' after 'Frames:', the file ends");
       case State::kFrames:
-        if (frame_index_ < frames_)
+        if (frame_index_ < frames_ &&
+            (frames_ - frame_index_ > kFrameCountSlack || frame_index_ == 0))
           return fail("the MOTION section ends after " + std::to_string(frame_index_) + " frame" +
                       (frame_index_ == 1 ? "" : "s") + ", but 'Frames: " + std::to_string(frames_) +
                       "' (line " + std::to_string(frames_line_) + ") declares " +
                       std::to_string(frames_) + " (truncated MOTION)");
+        if (frame_index_ != frames_)
+          model_->notes.push_back(
+              std::string(file_) + ":" + std::to_string(frames_line_) + ": 'Frames: " +
+              std::to_string(frames_) + "' but " + std::to_string(frame_index_) + " frame lines: " +
+              (frame_index_ > frames_ ? "the extra ones ignored" : "the missing frames dropped"));
         return true;
     }
     return true;
@@ -552,42 +565,6 @@ Result<Model> load_bvh_file(const std::filesystem::path& path, const BvhImportOp
   Result<std::string> text = read_file(path);
   if (!text) return make_error(text.error());
   return parse_bvh(*text, path.string(), options);
-}
-
-Mat3 rotation_from_euler(const std::array<int, 3>& axes, const Vec3& angles) {
-  Mat3 r(1.0);
-  for (int i = 0; i < 3; ++i) {
-    Vec3 e(0.0);
-    e[axes[static_cast<std::size_t>(i)]] = 1.0;
-    r = r * rotation_about_axis(e, angles[i]);
-  }
-  return r;
-}
-
-Vec3 euler_from_rotation(const Mat3& rotation, const std::array<int, 3>& axes) {
-  // Relabel the axes so the order reads as x, y, z: with P = [e_a0 e_a1 e_a2], P^T R P is
-  // Rx(a) Ry(b) Rz(c) for an even permutation and Rx(-a) Ry(-b) Rz(-c) for an odd one (conjugating
-  // by a reflection reverses angles). For Rx(a) Ry(b) Rz(c), row-major m(r, c):
-  //   m(0,2) = sin b,  m(1,2) = -sin a cos b,  m(2,2) = cos a cos b,
-  //   m(0,1) = -cos b sin c,  m(0,0) = cos b cos c
-  constexpr double kGimbalCos = 1e-9;  // cos b below this: a and c are not separable
-  const auto m = [&](int r, int c) {
-    return rotation[axes[static_cast<std::size_t>(c)]][axes[static_cast<std::size_t>(r)]];
-  };
-  const bool even = (axes[1] - axes[0] + 3) % 3 == 1;
-  const double sb = m(0, 2);
-  const double cb = std::hypot(m(0, 0), m(0, 1));
-  double a, b = std::atan2(sb, cb), c;
-  if (cb > kGimbalCos) {
-    a = std::atan2(-m(1, 2), m(2, 2));
-    c = std::atan2(-m(0, 1), m(0, 0));
-  } else {
-    // b = +-pi/2: m(1,0) = sin(a +- c), m(1,1) = cos(a +- c); put it all in a
-    c = 0.0;
-    a = std::atan2(sb > 0.0 ? m(1, 0) : -m(1, 0), m(1, 1));
-  }
-  if (!even) a = -a, b = -b, c = -c;
-  return {a, b, c};
 }
 
 }  // namespace marionette

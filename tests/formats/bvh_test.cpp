@@ -514,11 +514,17 @@ TEST(Bvh, MalformedFilesNameTheLine) {
        "(missing braces)"},
       {with("}\nMOTION", "}\n}\nMOTION"), "e.bvh:16: unexpected '}' (no joint is open)"},
       // truncated MOTION and frame count mismatches
-      {with("Frames: 2", "Frames: 3"),
-       "e.bvh:20: the MOTION section ends after 2 frames, but 'Frames: 3' (line 17) declares 3 "
+      {with("Frames: 2", "Frames: 8"),
+       "e.bvh:20: the MOTION section ends after 2 frames, but 'Frames: 8' (line 17) declares 8 "
        "(truncated MOTION)"},
-      {with("Frames: 2", "Frames: 1"),
-       "e.bvh:20: more frame lines than 'Frames: 1' (line 17) declares (frame count mismatch)"},
+      {with("Frames: 2", "Frames: 1") +
+           "0 0 0 0 0 0 0 0 0\n0 0 0 0 0 0 0 0 0\n0 0 0 0 0 0 0 0 0\n" +
+           "0 0 0 0 0 0 0 0 0\n0 0 0 0 0 0 0 0 0\n",
+       "e.bvh:25: more frame lines than 'Frames: 1' (line 17) declares, by more than 5 (frame "
+       "count "
+       "mismatch)"},
+      {with("Frames: 2", "Frames: 1") + "0 0 0 0 0 0 0 0\n",
+       "e.bvh:21: frame 3 has 8 values, expected 9 (one per channel in HIERARCHY)"},
       {with("1 2 3 4 5 6 7 8 9", "1 2 3 4 5 6 7 8"),
        "e.bvh:20: frame 2 has 8 values, expected 9 (one per channel in HIERARCHY)"},
       {std::string(kBase).substr(0, std::string(kBase).find("Frames:")),
@@ -543,6 +549,31 @@ TEST(Bvh, MalformedFilesNameTheLine) {
     EXPECT_EQ(r.error(), c.error);
     EXPECT_EQ(r.error().find('\n'), std::string::npos);  // one line
   }
+}
+
+// A MOTION section a few lines longer or shorter than 'Frames:' says loads with a note, as
+// Blender reads it: the extra lines are left out, the missing frames dropped.
+TEST(Bvh, FrameCountsOffByAFewLinesLoadWithANote) {
+  for (const auto& [declared, keys] : {std::pair{1, 2}, {0, 2}, {3, 2}, {7, 2}}) {
+    const std::string text = with("Frames: 2", "Frames: " + std::to_string(declared));
+    const Result<Model> m = parse_bvh(text, "few.bvh");
+    ASSERT_TRUE(m.ok()) << declared << ": " << m.error();
+    ASSERT_TRUE(m->clip.has_value());
+    // the lines past the declared count are not keys; every frame line present is
+    EXPECT_EQ(static_cast<int>(m->clip->keys.size()), std::min(keys, declared)) << declared;
+    const std::string& note = m->notes.back();
+    EXPECT_NE(note.find("few.bvh:17: 'Frames: " + std::to_string(declared) + "' but 2 frame lines"),
+              std::string::npos)
+        << note;
+    EXPECT_NE(note.find(declared < 2 ? "the extra ones ignored" : "the missing frames dropped"),
+              std::string::npos)
+        << note;
+  }
+  // the count as declared: no note about it
+  const Result<Model> exact = parse_bvh(kBase, "exact.bvh");
+  ASSERT_TRUE(exact.ok());
+  for (const std::string& note : exact->notes)
+    EXPECT_EQ(note.find("frame lines"), std::string::npos);
 }
 
 TEST(Bvh, LenientWhereBlenderIs) {

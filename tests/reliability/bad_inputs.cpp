@@ -230,8 +230,8 @@ std::vector<BadInput> make_cases() {
        "1: expected 'HIERARCHY' as the first line, got '\\x89PNG'"},
       {"bvh_truncated_hierarchy", "bvh", "HIERARCHY\nROOT Hips\n{\n\tOFFSET 0 0 0\n",
        "4: the file ends inside ROOT 'Hips' (opened at line 2): expected '}' (missing braces)"},
-      {"bvh_truncated_motion", "bvh", bvh("Frames: 3\nFrame Time: 0.1\n0 0 0 0 0 0 0 0 0\n"),
-       "19: the MOTION section ends after 1 frame, but 'Frames: 3' (line 17) declares 3 "
+      {"bvh_truncated_motion", "bvh", bvh("Frames: 9\nFrame Time: 0.1\n0 0 0 0 0 0 0 0 0\n"),
+       "19: the MOTION section ends after 1 frame, but 'Frames: 9' (line 17) declares 9 "
        "(truncated MOTION)"},
       {"bvh_channel_count", "bvh", bvh("Frames: 0\nFrame Time: 0.1\n", "0 100 0", "3 Zrotation"),
        "9: 'CHANNELS 3' lists 1 channel name (bad channel count)"},
@@ -258,8 +258,10 @@ std::vector<BadInput> make_cases() {
       {"bvh_wrong_value_count", "bvh", bvh("Frames: 1\nFrame Time: 0.1\n0 0 0 0 0 0 0 0\n"),
        "19: frame 1 has 8 values, expected 9 (one per channel in HIERARCHY)"},
       {"bvh_too_many_frames", "bvh",
-       bvh("Frames: 1\nFrame Time: 0.1\n0 0 0 0 0 0 0 0 0\n0 0 0 0 0 0 0 0 0\n"),
-       "20: more frame lines than 'Frames: 1' (line 17) declares (frame count mismatch)"},
+       bvh("Frames: 1\nFrame Time: 0.1\n0 0 0 0 0 0 0 0 0\n0 0 0 0 0 0 0 0 0\n0 0 0 0 0 0 0 0 "
+           "0\n0 0 0 0 0 0 0 0 0\n0 0 0 0 0 0 0 0 0\n0 0 0 0 0 0 0 0 0\n0 0 0 0 0 0 0 0 0\n"),
+       "25: more frame lines than 'Frames: 1' (line 17) declares, by more than 5 (frame count "
+       "mismatch)"},
       {"bvh_non_utf8_name", "bvh", "HIERARCHY\nROOT Hips\xfe\n",
        "2: joint name is not valid UTF-8"},
       {"bvh_million_joints", "bvh", "", "400002: more than 100000 joints", million_joint_bvh},

@@ -2,7 +2,10 @@
 // a clip. The mapping is documented for users in models/README.md ("BVH files").
 //
 // Import. HIERARCHY becomes a Skeleton in file order (parents before children), MOTION a Clip
-// (Model::clip, key i at i * Frame Time, end mode loop). Per BVH joint, by its CHANNELS:
+// (Model::clip, key i at i * Frame Time, end mode loop). A MOTION section with up to 5 frame
+// lines more or fewer than 'Frames:' declares loads with a note (the extra lines, checked like
+// frames, are ignored; the missing frames are dropped), as Blender reads such files; a larger
+// mismatch, or no frame line at all, is an error. Per BVH joint, by its CHANNELS:
 //   any position channel      free (translation, then rotation vector; a position channel the
 //                             joint lacks keeps its OFFSET)
 //   2 or 3 rotation channels  spherical
