@@ -183,16 +183,16 @@ const Skeleton& clip_skeleton() {
 }
 
 // A small arm the --pin parser looks links up in.
-const Skeleton& pin_skeleton() {
-  static const Skeleton skeleton = [] {
+const Model& pin_model() {
+  static const Model model = [] {
     Result<Model> m = parse_model(
         "joint shoulder revolute\n  center 0 0 1\n  axis 0 1 0\n  link upper_arm\n"
         "joint elbow revolute\n  parent shoulder\n  center 0.5 0 1\n  axis 0 1 0\n  link forearm\n",
         "arm.model");
     if (!m) std::abort();
-    return m->skeleton;
+    return std::move(m).value();
   }();
-  return skeleton;
+  return model;
 }
 
 // "" if `error` is one line starting with `prefix`.
@@ -318,8 +318,8 @@ std::string feed_cli_values(std::string_view input) {
                                                     : "parse_exact_list returned a wrong list";
     }
     case 6: {  // --pin LINK:lx,ly,lz=wx,wy,wz
-      const Skeleton& s = pin_skeleton();
-      const Result<Pin> pin = cli::parse_pin(text, s);
+      const Skeleton& s = pin_model().skeleton;
+      const Result<Pin> pin = cli::parse_pin(text, pin_model());
       if (!pin) return check_one_line(pin.error(), "--pin: ");
       if (pin->link < 0 || pin->link >= s.link_count() || !finite(pin->p_body) ||
           !finite(pin->target))

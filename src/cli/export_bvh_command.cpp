@@ -34,7 +34,7 @@ std::string header_value(const std::string& text, const std::string& key) {
 }
 
 int run(const ParsedArgs& args, std::ostream& out, std::ostream& err) {
-  Result<Model> model = load_model_arg(*args.get("model"));
+  Result<Model> model = load_model_arg(*args.get("model"), load_options_from(args));
   if (!model) return bad(err, model.error());
   const Skeleton& s = model->skeleton;
   Result<Clip> clip = load_clip_file(*args.get("clip"), &s);
@@ -74,12 +74,13 @@ Command export_bvh_command() {
       "channels, JOINTs with 3 rotation channels Zrotation Xrotation Yrotation, End Sites), the\n"
       "layout Blender's importer reads. One frame per key when the keys are evenly spaced,\n"
       "else the clip sampled at --fps (default 30). The file is written atomically.",
-      {{"model", "FILE", "model file (.model, .urdf, .bvh), or a bundled model's name", false,
-        true},
-       {"clip", "CLIP", "clip file (.clip) made for this model", false, true},
-       {"out", "FILE.bvh", "the BVH file to write", false, true},
-       {"fps", "N", "sample the clip at N frames per second instead of one frame per key"},
-       {"units", "UNIT", "length unit of the file: cm (default), mm or m"}},
+      with_model_load_options(
+          {{"model", "FILE",
+            "model file (.model, .urdf, .bvh, .gltf, ...), or a bundled model's name", false, true},
+           {"clip", "CLIP", "clip file (.clip) made for this model", false, true},
+           {"out", "FILE.bvh", "the BVH file to write", false, true},
+           {"fps", "N", "sample the clip at N frames per second instead of one frame per key"},
+           {"units", "UNIT", "length unit of the file: cm (default), mm or m"}}),
       run};
 }
 

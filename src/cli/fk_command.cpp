@@ -5,13 +5,15 @@
 #include "marionette/commandline/cli_values.hpp"
 #include "marionette/commandline/command.hpp"
 #include "marionette/formats/json_writer.hpp"
+#include "marionette/formats/link_frames.hpp"
 #include "marionette/formats/text.hpp"
 #include "marionette/kinematics/pose.hpp"
 
 namespace marionette::cli {
 namespace {
 
-void write_json(const Skeleton& s, const Pose& pose, std::ostream& out) {
+void write_json(const Model& model, const Pose& pose, std::ostream& out) {
+  const Skeleton& s = model.skeleton;
   JsonWriter j;
   j.begin_object().key("dof").value(s.dof_count()).key("joints").begin_array();
   for (int i = 0; i < s.joint_count(); ++i) {
@@ -31,7 +33,8 @@ void write_json(const Skeleton& s, const Pose& pose, std::ostream& out) {
     } else {
       j.null();
     }
-    const auto world = pose.world_from_body[i].column_major();
+    // the link's own frame (a URDF link frame: Pinocchio's oMf), link_frames.hpp
+    const auto world = world_from_frame(model, pose, i).column_major();
     j.key("world").numbers(world).end_object();
   }
   j.end_array().key("links").begin_array();
@@ -66,7 +69,7 @@ void write_table(const Skeleton& s, const Pose& pose, std::ostream& out) {
 }
 
 int run(const ParsedArgs& args, std::ostream& out, std::ostream& err) {
-  Result<Model> model = load_model_arg(*args.get("model"));
+  Result<Model> model = load_model_arg(*args.get("model"), load_options_from(args));
   if (!model) {
     err << "marionette fk: " << model.error() << '\n';
     return kExitBadInput;
@@ -85,7 +88,7 @@ int run(const ParsedArgs& args, std::ostream& out, std::ostream& err) {
     forward_kinematics(s, pose);
   }
   if (args.has("json"))
-    write_json(s, pose, out);
+    write_json(*model, pose, out);
   else
     write_table(s, pose, out);
   return kExitOk;
@@ -94,17 +97,20 @@ int run(const ParsedArgs& args, std::ostream& out, std::ostream& err) {
 }  // namespace
 
 Command fk_command() {
-  return {
-      "fk",
-      "forward kinematics: world transforms, axes and centres of mass at a pose",
-      "marionette fk --model FILE [--q a,b,...] [--json]",
-      "Evaluates forward kinematics at q (radians for angles, metres for slides; default: the\n"
-      "rest pose) and prints each joint's world-from-body transform and world axis, each\n"
-      "link's centre of mass and the whole body's. Joints are listed parents first.",
-      {{"model", "FILE", "model file (.model), or the name of a bundled model (arm2)", false, true},
-       {"q", "a,b,...", "joint values in DOF order, one per DOF"},
-       {"json", "", "print JSON instead of a table"}},
-      run};
+  return {"fk",
+          "forward kinematics: world transforms, axes and centres of mass at a pose",
+          "marionette fk --model FILE [--q a,b,...] [--json]",
+          "Evaluates forward kinematics at q (radians for angles, metres for slides; default: the\n"
+          "rest pose) and prints each joint's world-from-link transform (a URDF robot's link\n"
+          "frame, as Pinocchio's oMf) and world axis, each\n"
+          "link's centre of mass and the whole body's. Joints are listed parents first.",
+          with_model_load_options(
+              {{"model", "FILE",
+                "model file (.model, .urdf, .bvh, .gltf, ...), or a bundled model's name (arm2)",
+                false, true},
+               {"q", "a,b,...", "joint values in DOF order, one per DOF"},
+               {"json", "", "print JSON instead of a table"}}),
+          run};
 }
 
 }  // namespace marionette::cli

@@ -6,6 +6,7 @@
 #include "marionette/commandline/cli_values.hpp"
 #include "marionette/commandline/command.hpp"
 #include "marionette/formats/json_writer.hpp"
+#include "marionette/formats/link_frames.hpp"
 #include "marionette/formats/text.hpp"
 #include "marionette/kinematics/dls.hpp"
 #include "marionette/kinematics/solvers.hpp"
@@ -30,7 +31,7 @@ Result<double> positive_option(const ParsedArgs& args, const char* name, double 
 }
 
 int run(const ParsedArgs& args, std::ostream& out, std::ostream& err) {
-  Result<Model> model = load_model_arg(*args.get("model"));
+  Result<Model> model = load_model_arg(*args.get("model"), load_options_from(args));
   if (!model) return bad(err, model.error());
   print_notes(*model, err, "solve");
   const Skeleton& s = model->skeleton;
@@ -40,7 +41,7 @@ int run(const ParsedArgs& args, std::ostream& out, std::ostream& err) {
   DlsSettings& settings = solver.settings();
   settings.damping = model->damping;
   for (const std::string& text : args.all("pin")) {
-    Result<Pin> pin = parse_pin(text, s);
+    Result<Pin> pin = parse_pin(text, *model);
     if (!pin) return bad(err, pin.error());
     solver.constraints().pins.push_back(*pin);
   }
@@ -54,7 +55,10 @@ int run(const ParsedArgs& args, std::ostream& out, std::ostream& err) {
       return bad(err, "--orient: unknown link " + marionette::quoted(text.substr(0, eq)));
     auto r = parse_exact_list(text.substr(eq + 1), 3, "--orient", "a rotation vector rx,ry,rz");
     if (!r) return bad(err, r.error());
-    solver.constraints().orientations.push_back({link, exp_so3({(*r)[0], (*r)[1], (*r)[2]}), 0.0});
+    // the link frame's orientation (link_frames.hpp) as the body's
+    const Mat3 wanted = exp_so3({(*r)[0], (*r)[1], (*r)[2]});
+    solver.constraints().orientations.push_back(
+        {link, body_rotation_for_frame(*model, link, wanted), 0.0});
   }
   if (const auto com = args.get("com-xy")) {
     auto xy = parse_exact_list(*com, 2, "--com-xy", "x,y");
@@ -171,26 +175,32 @@ Command solve_command() {
       "solve",
       "inverse kinematics: solve pins (and the COM's xy) with damped least squares",
       "marionette solve --model FILE --pin LINK:lx,ly,lz=wx,wy,wz [--pin ...] [options] [--json]",
-      "Moves the body points lx,ly,lz (in LINK's body frame) to the world targets wx,wy,wz\n"
+      "Moves the points lx,ly,lz (in LINK's frame: a URDF link frame) to the world targets "
+      "wx,wy,wz\n"
       "with damped least squares (or the --solver method), from --q0 (default: the rest pose),\n"
       "until every constraint is within --tol metres or --iterations steps have run. Exit\n"
       "status 0 whether or not it converged (the output says which); 2 for bad input.",
-      {{"model", "FILE", "model file (.model), or the name of a bundled model (arm2)", false, true},
-       {"pin", "LINK:lx,ly,lz=wx,wy,wz", "pin a body point to a world target", true},
-       {"orient", "LINK=rx,ry,rz", "also hold LINK's world orientation (a rotation vector)", true},
-       {"com-xy", "x,y", "also hold the centre of mass's floor projection at x,y"},
-       {"rest-pull", "G",
-        "pull redundant DOF toward the rest pose, G in [0, 1] per step (default 0)"},
-       {"budget-ms", "MS", "time for random restarts when the solve stalls (default 5; 0 = none)"},
-       {"solver", "NAME",
-        "IK method: dls (default), transpose, pinv, sdls, ccd or fabrik (see 'marionette "
-        "compare')"},
-       {"damping", "D", "damping delta (default: the model's recommendation)"},
-       {"weights", "w1,w2,...", "joint weights, one per DOF (heavier moves less; default 1)"},
-       {"q0", "a,b,...", "starting joint values, one per DOF (default: rest pose)"},
-       {"iterations", "N", "iteration cap (default 1000)"},
-       {"tol", "T", "convergence tolerance in metres (default 1e-9)"},
-       {"json", "", "print JSON"}},
+      with_model_load_options(
+          {{"model", "FILE",
+            "model file (.model, .urdf, .bvh, .gltf, ...), or a bundled model's name (arm2)", false,
+            true},
+           {"pin", "LINK:lx,ly,lz=wx,wy,wz", "pin a body point to a world target", true},
+           {"orient", "LINK=rx,ry,rz",
+            "also hold LINK's frame's world orientation (a rotation vector)", true},
+           {"com-xy", "x,y", "also hold the centre of mass's floor projection at x,y"},
+           {"rest-pull", "G",
+            "pull redundant DOF toward the rest pose, G in [0, 1] per step (default 0)"},
+           {"budget-ms", "MS",
+            "time for random restarts when the solve stalls (default 5; 0 = none)"},
+           {"solver", "NAME",
+            "IK method: dls (default), transpose, pinv, sdls, ccd or fabrik (see 'marionette "
+            "compare')"},
+           {"damping", "D", "damping delta (default: the model's recommendation)"},
+           {"weights", "w1,w2,...", "joint weights, one per DOF (heavier moves less; default 1)"},
+           {"q0", "a,b,...", "starting joint values, one per DOF (default: rest pose)"},
+           {"iterations", "N", "iteration cap (default 1000)"},
+           {"tol", "T", "convergence tolerance in metres (default 1e-9)"},
+           {"json", "", "print JSON"}}),
       run};
 }
 

@@ -4,6 +4,7 @@
 
 #include <ostream>
 
+#include "marionette/formats/link_frames.hpp"
 #include "marionette/formats/model_file.hpp"
 #include "marionette/formats/text.hpp"
 
@@ -25,7 +26,7 @@ std::filesystem::path bundled_models_dir() {
   return MARIONETTE_MODELS_DIR;
 }
 
-Result<Model> load_model_arg(const std::string& value) {
+Result<Model> load_model_arg(const std::string& value, const LoadOptions& options) {
   std::filesystem::path path(value);
   std::error_code ec;
   if (!std::filesystem::exists(path, ec) && !path.has_parent_path() && !path.has_extension()) {
@@ -37,7 +38,26 @@ Result<Model> load_model_arg(const std::string& value) {
       }
     }
   }
-  return load_model(path);
+  return load_model(path, options);
+}
+
+std::vector<OptionSpec> model_load_options() {
+  return {{"package-path", "DIR",
+           "where URDF packages are (package://NAME/...), searched before ROS_PACKAGE_PATH", true},
+          {"animation", "NAME|INDEX",
+           "the animation of an imported character to play (default: its first)"}};
+}
+
+std::vector<OptionSpec> with_model_load_options(std::vector<OptionSpec> specs) {
+  for (OptionSpec& o : model_load_options()) specs.push_back(std::move(o));
+  return specs;
+}
+
+LoadOptions load_options_from(const ParsedArgs& args) {
+  LoadOptions options;
+  for (const std::string& dir : args.all("package-path")) options.package_paths.emplace_back(dir);
+  options.animation = args.get("animation").value_or("");
+  return options;
 }
 
 void print_notes(const Model& model, std::ostream& err, std::string_view command) {
@@ -57,7 +77,8 @@ Result<std::vector<double>> parse_exact_list(std::string_view text, std::size_t 
   return *values;
 }
 
-Result<Pin> parse_pin(std::string_view text, const Skeleton& skeleton) {
+Result<Pin> parse_pin(std::string_view text, const Model& model) {
+  const Skeleton& skeleton = model.skeleton;
   const std::string shown(text);
   const std::size_t colon = text.rfind(':');
   const std::size_t eq = text.find('=', colon == std::string_view::npos ? 0 : colon);
@@ -82,7 +103,7 @@ Result<Pin> parse_pin(std::string_view text, const Skeleton& skeleton) {
   if (!target || target->size() != 3)
     return make_error("--pin: expected 3 numbers wx,wy,wz after '=', got " +
                       marionette::quoted(text.substr(eq + 1)));
-  pin.p_body = Vec3((*local)[0], (*local)[1], (*local)[2]);
+  pin.p_body = body_point_from_frame(model, pin.link, Vec3((*local)[0], (*local)[1], (*local)[2]));
   pin.target = Vec3((*target)[0], (*target)[1], (*target)[2]);
   return pin;
 }

@@ -19,7 +19,7 @@ ModelList bundled_list() {
 }
 
 Result<Model> initial_model(const ParsedArgs& args, const ModelList& list) {
-  if (const auto m = args.get("model")) return load_model_arg(*m);
+  if (const auto m = args.get("model")) return load_model_arg(*m, load_options_from(args));
   if (list.entries.empty())
     return make_error("no --model given and no bundled character in " +
                       (bundled_models_dir() / "bundled.list").string());
@@ -62,9 +62,10 @@ Result<void> apply_camera(std::string_view text, OrbitCamera& camera) {
 }  // namespace
 
 std::vector<OptionSpec> session_options(bool model_required) {
-  return {
+  std::vector<OptionSpec> specs = {
       {"model", "FILE",
-       model_required ? "model file (.model), or the name of a bundled model (arm2)"
+       model_required ? "model file (.model, .urdf, .bvh, .gltf, .glb, .fbx, .dae, .x), or the "
+                        "name of a bundled model (arm2)"
                       : "model file or bundled name (default: the character on key 1)",
        false, model_required},
       {"q", "a,b,...", "joint values in DOF order (default: the animation at --time)"},
@@ -76,7 +77,10 @@ std::vector<OptionSpec> session_options(bool model_required) {
       {"size", "WxH", "image or window size in pixels (default 800x600)"},
       {"com", "", "show the centre of mass"},
       {"skin", "", "draw and pick the skinned mesh instead of the rigid links (S in the window)"},
+      {"links", "", "draw and pick the rigid links, not the model's own mesh (S in the window)"},
   };
+  for (OptionSpec& o : model_load_options()) specs.push_back(std::move(o));
+  return specs;
 }
 
 Result<Viewport> parse_size(std::string_view text) {
@@ -128,7 +132,7 @@ Result<PosingSession> session_from_args(const ParsedArgs& args, const Viewport& 
     if (!set) return make_error("--q: " + set.error());
   }
   for (const std::string& text : args.all("pin")) {
-    Result<Pin> pin = parse_pin(text, s);
+    Result<Pin> pin = parse_pin(text, session.model());
     if (!pin) return make_error(pin.error());
     session.add_pin(*pin);
   }
@@ -137,10 +141,12 @@ Result<PosingSession> session_from_args(const ParsedArgs& args, const Viewport& 
     if (!applied) return make_error(applied.error());
   }
   session.set_show_com(args.has("com"));
+  if (args.has("skin") && args.has("links")) return make_error("--skin and --links: choose one");
   if (args.has("skin")) {
     Result<void> skin = session.set_skin_visible(true);
     if (!skin) return make_error("--skin: " + skin.error());
   }
+  if (args.has("links")) (void)session.set_skin_visible(false);
   return session;
 }
 

@@ -1,14 +1,22 @@
 # formats: text helpers, the JSON writer, file I/O, the Model, and every file Marionette reads or
-# writes about a character: .model, model lists, URDF, BVH, .clip, and the bone geometry importers
-# give the links.
+# writes about a character: .model, model lists, URDF (and its mesh files), BVH, .clip, skinned
+# characters (glTF, FBX, Collada, DirectX), glTF export, and the bone geometry importers give the
+# links.
 marionette_add_layer(formats
+  assimp_support.cpp
   bone_geometry.cpp
   bvh_euler.cpp
   bvh_export.cpp
   bvh_import.cpp
+  character_animation.cpp
+  character_import.cpp
+  character_skin.cpp
   clip_file.cpp
   file_io.cpp
   json_writer.cpp
+  link_frames.cpp
+  mesh_import.cpp
+  mesh_paths.cpp
   model.cpp
   model_file.cpp
   model_file_animation.cpp
@@ -23,8 +31,13 @@ marionette_add_layer(formats
   urdf_import.cpp
   urdf_joints.cpp
   urdf_links.cpp
+  urdf_meshes.cpp
   urdf_tree.cpp
 )
+
+# meshes and skinned characters are read with assimp (Debian: libassimp-dev)
+find_package(assimp REQUIRED CONFIG)
+target_link_libraries(marionette_formats PRIVATE assimp::assimp)
 
 # URDF import parses XML with tinyxml2 (Debian: libtinyxml2-dev)
 find_package(tinyxml2 QUIET CONFIG)

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "marionette/formats/bvh.hpp"
+#include "marionette/formats/character_import.hpp"
 #include "marionette/formats/file_io.hpp"
 #include "marionette/formats/urdf_import.hpp"
 #include "model_file_parser.hpp"
@@ -69,14 +70,16 @@ Result<Model> load_model_file(const std::filesystem::path& path) {
   return parse_model(*text, path.string());
 }
 
-Result<Model> load_model(const std::filesystem::path& path) {
+Result<Model> load_model(const std::filesystem::path& path, const LoadOptions& options) {
   const std::string ext = path.extension().string();
   if (ext == ".model" || ext.empty()) return load_model_file(path);
-  if (ext == ".urdf") return load_urdf_file(path);
+  if (ext == ".urdf") return load_urdf_file(path, options);
   // BVH: the skeleton, with the file's MOTION as Model::clip (default import options)
   if (ext == ".bvh" || ext == ".BVH") return load_bvh_file(path);
+  // skinned characters through assimp
+  if (is_skinned_character_file(path)) return load_character_file(path, options);
   return make_error(path.string() + ": unknown model file type " + model_format::in_quotes(ext) +
-                    " (expected .model, .urdf or .bvh)");
+                    " (expected .model, .urdf, .bvh, .gltf, .glb, .fbx, .dae or .x)");
 }
 
 }  // namespace marionette

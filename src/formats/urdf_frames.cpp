@@ -32,8 +32,8 @@ Vec3 stable_unit(Vec3 v) {
   return v;
 }
 
-// Roll-pitch-yaw of a rotation, inverse of rotation_from_rpy (R = Rz(yaw) Ry(pitch) Rx(roll)).
-// At pitch = +-90 degrees roll and yaw are not separable; roll is then 0.
+}  // namespace
+
 Vec3 rpy_from_rotation(const Mat3& r) {
   // glm is column-major: r[c][k] is row k of column c
   const double r00 = r[0][0], r10 = r[0][1], r20 = r[0][2];
@@ -44,8 +44,6 @@ Vec3 rpy_from_rotation(const Mat3& r) {
   return {std::atan2(r21, r22), pitch, std::atan2(r10, r00)};
 }
 
-}  // namespace
-
 BakedJoints UrdfParser::bake_frames(const std::vector<int>& order) const {
   const int n = static_cast<int>(links_.size());
   BakedJoints out;
@@ -55,6 +53,8 @@ BakedJoints UrdfParser::bake_frames(const std::vector<int>& order) const {
   std::vector<Rigid> world_from_link(static_cast<std::size_t>(n));
   std::vector<int> mesh_only;
   std::vector<Vec3> mesh_color(static_cast<std::size_t>(n), BoneStyle().color);
+  out.mesh_only.assign(static_cast<std::size_t>(n), 0);
+  out.world_from_link.resize(static_cast<std::size_t>(n));
 
   for (int i = 0; i < n; ++i) {
     const int l = order[i];
@@ -86,6 +86,7 @@ BakedJoints UrdfParser::bake_frames(const std::vector<int>& order) const {
     }
     const Rigid& world = world_from_link[l];
     d.center = world.translation;
+    out.world_from_link[i] = world.rotation;
 
     // shapes, rotated into the world-aligned body frame
     bool has_mesh = false;
@@ -119,13 +120,15 @@ BakedJoints UrdfParser::bake_frames(const std::vector<int>& order) const {
           has_mesh = true;
           ++out.mesh_count;
           if (v.has_color) mesh_color[i] = v.color;
+          out.meshes.push_back(
+              {i, v.line, world * v.link_from_visual, v.mesh_file, v.mesh_scale, v.color});
           continue;
       }
       d.link.shapes.push_back(s);
     }
     if (has_mesh && d.link.shapes.empty()) {
       mesh_only.push_back(i);
-      out.mesh_links += (out.mesh_links.empty() ? "" : ", ") + in_quotes(link.name);
+      out.mesh_only[static_cast<std::size_t>(i)] = 1;
     }
 
     // mass and centre of mass from <inertial>, else from the geometry

@@ -136,14 +136,15 @@ bool UrdfParser::parse_extension(const XMLElement* ext) {
 
 }  // namespace urdf
 
-Result<Model> parse_urdf(std::string_view text, std::string_view file_name) {
-  return urdf::UrdfParser(text, file_name).run();
+Result<Model> parse_urdf(std::string_view text, std::string_view file_name,
+                         const LoadOptions& options) {
+  return urdf::UrdfParser(text, file_name, options).run();
 }
 
-Result<Model> load_urdf_file(const std::filesystem::path& path) {
+Result<Model> load_urdf_file(const std::filesystem::path& path, const LoadOptions& options) {
   Result<std::string> text = read_file(path);
   if (!text) return make_error(text.error());
-  return parse_urdf(*text, path.string());
+  return parse_urdf(*text, path.string(), options);
 }
 
 }  // namespace marionette

@@ -73,8 +73,8 @@ bool UrdfParser::parse_visual(const XMLElement* v, Visual& out) {
     if (!positive_attribute(shape, "radius", out.radius)) return false;
   } else if (kind == "mesh") {
     out.geometry = Geometry::kMesh;
-    std::string file;
-    if (!required_attribute(shape, "filename", file)) return false;
+    if (!required_attribute(shape, "filename", out.mesh_file)) return false;
+    if (!vec3_attribute(shape, "scale", out.mesh_scale, false)) return false;
   } else {
     return fail(shape->GetLineNum(), "unknown geometry <" + std::string(kind) +
                                          "> (expected box, cylinder, sphere or mesh)");

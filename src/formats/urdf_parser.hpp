@@ -7,15 +7,19 @@
 //   urdf_joints.cpp      <joint>: type, parent and child, <origin>, <axis>, <limit>
 //   urdf_tree.cpp        the links in tree order (one root, no cycles), the Model built from them
 //   urdf_frames.cpp      URDF's rotated frames baked into Marionette's world-aligned rest frames
+//   urdf_meshes.cpp      the <mesh> visuals loaded (mesh_import.hpp) into the model's mesh
 #pragma once
 
 #include <tinyxml2.h>
 
 #include <map>
+#include <memory>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include "marionette/formats/load_options.hpp"
+#include "marionette/formats/mesh_import.hpp"
 #include "marionette/formats/model.hpp"
 #include "marionette/formats/text.hpp"
 #include "marionette/numerics/result.hpp"
@@ -42,6 +46,8 @@ struct Visual {
   double radius = 0.0, length = 0.0;
   Vec3 color = kDefaultColor;
   bool has_color = false;  // from a material (else kDefaultColor)
+  std::string mesh_file;   // <mesh filename>, as written
+  Vec3 mesh_scale{1.0};    // <mesh scale>
 };
 
 struct UrdfLink {
@@ -77,14 +83,52 @@ struct BakedJoints {
   std::vector<JointDesc> descs;  // Marionette joints, parents first
   std::vector<int> index_of;     // URDF link -> Marionette joint index
   std::vector<int> lines;    // Marionette joint -> the line of its URDF <joint> (or root <link>)
-  int mesh_count = 0;        // mesh visuals, not loaded
-  std::string mesh_links;    // the links drawn only with meshes, quoted, comma-separated
+  int mesh_count = 0;        // mesh visuals
   std::string mimic_joints;  // the joints with a <mimic>, quoted, comma-separated
+  // a <mesh> visual: its Marionette link, where it sits at rest, what it names
+  struct MeshVisual {
+    int link = 0;
+    int line = 0;
+    Rigid world_from_visual;  // rest pose
+    std::string file;
+    Vec3 scale{1.0};
+    Vec3 color = kDefaultColor;  // the visual's material, or kDefaultColor
+  };
+  std::vector<MeshVisual> meshes;
+  std::vector<char> mesh_only;        // per Marionette link: drawn only with meshes (its
+                                      // shapes are the capsules standing in for them)
+  std::vector<Mat3> world_from_link;  // per Marionette link: the URDF link frame's rest rotation
 };
+
+// The <mesh> visuals read (urdf_meshes.cpp): per visual of BakedJoints::meshes, its triangles
+// or nothing, and a note per file that could not be read.
+struct LoadedMeshes {
+  std::vector<std::shared_ptr<const TriangleMesh>> mesh;  // null: not drawn
+  std::vector<char> drawn;                                // per Marionette link: a mesh is
+  std::vector<std::string> notes;
+};
+
+// Reads every mesh of `baked` (each file once per colour).
+LoadedMeshes load_meshes(const BakedJoints& baked, std::string_view urdf_file,
+                         const LoadOptions& options);
+
+// A link drawn only with meshes that were read gets, instead of its stand-in capsules, a box
+// around its meshes in the URDF link frame (its mass without <inertial>, its tip for IK, the
+// rigid view).
+void fit_mesh_boxes(BakedJoints& baked, const LoadedMeshes& loaded);
+
+// The loaded meshes as model.mesh, each vertex riding on its link, with the link shapes still
+// drawn beside them as its rigid shapes, and the notes.
+void attach_meshes(Model& model, const BakedJoints& baked, const LoadedMeshes& loaded);
+
+// Roll-pitch-yaw of a rotation, inverse of rotation_from_rpy (R = Rz(yaw) Ry(pitch) Rx(roll)).
+// At pitch = +-90 degrees roll and yaw are not separable; roll is then 0 (urdf_frames.cpp).
+Vec3 rpy_from_rotation(const Mat3& r);
 
 class UrdfParser {
  public:
-  UrdfParser(std::string_view text, std::string_view file) : text_(text), file_(file) {}
+  UrdfParser(std::string_view text, std::string_view file, const LoadOptions& options)
+      : text_(text), file_(file), options_(options) {}
 
   // The whole import: the file parsed, the tree ordered, the frames baked, the skeleton built.
   Result<Model> run();
@@ -130,6 +174,7 @@ class UrdfParser {
 
   std::string_view text_;
   std::string_view file_;
+  LoadOptions options_;
   std::string error_;
   std::string name_;
   double damping_ = Model::kDefaultDamping;

@@ -73,6 +73,9 @@ Result<Model> UrdfParser::build() {
   std::vector<int> order;
   if (!order_links(order)) return make_error(error_);
   BakedJoints baked = bake_frames(order);
+  // the mesh files, read before the skeleton is built: their boxes stand in for them
+  const LoadedMeshes meshes = load_meshes(baked, file_, options_);
+  fit_mesh_boxes(baked, meshes);
 
   int failed = -1;
   Result<Skeleton> skeleton =
@@ -91,13 +94,8 @@ Result<Model> UrdfParser::build() {
     t.dof = model.skeleton.dof_offset(baked.index_of[link]);
     model.animation.push_back(t);
   }
-  if (baked.mesh_count > 0)
-    model.notes.push_back(std::string(file_) + ": " + std::to_string(baked.mesh_count) +
-                          " mesh visual" + (baked.mesh_count == 1 ? "" : "s") +
-                          " not loaded; links drawn only with meshes are capsules between "
-                          "joints (" +
-                          (baked.mesh_links.empty() ? std::string("none") : baked.mesh_links) +
-                          ")");
+  model.body_from_frame = baked.world_from_link;
+  if (baked.mesh_count > 0) attach_meshes(model, baked, meshes);
   if (!baked.mimic_joints.empty())
     model.notes.push_back(
         std::string(file_) +

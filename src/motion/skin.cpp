@@ -489,4 +489,30 @@ Result<SkinMesh> make_skin(const Skeleton& skeleton, const SkinOptions& options)
   return mesh;
 }
 
+std::uint64_t new_skin_serial() {
+  return g_next_serial.fetch_add(1);
+}
+
+void set_link_bounds(SkinMesh& skin) {
+  skin.link_bounds.assign(static_cast<std::size_t>(skin.link_count), Aabb{});
+  for (std::size_t v = 0; v < skin.positions.size(); ++v)
+    for (int k = 0; k < kSkinInfluences; ++k)
+      if (skin.weights[v][static_cast<std::size_t>(k)] > 0.0)
+        skin.link_bounds[static_cast<std::size_t>(skin.bones[v][static_cast<std::size_t>(k)])].add(
+            skin.positions[v]);
+}
+
+Aabb posed_skin_bounds(const SkinMesh& skin, std::span<const Rigid> bones) {
+  Aabb box;
+  for (std::size_t b = 0; b < skin.link_bounds.size() && b < bones.size(); ++b) {
+    const Aabb& rest = skin.link_bounds[b];
+    if (rest.empty()) continue;
+    // the box's eight corners, moved
+    for (int c = 0; c < 8; ++c)
+      box.add(bones[b].apply(Vec3((c & 1) ? rest.hi.x : rest.lo.x, (c & 2) ? rest.hi.y : rest.lo.y,
+                                  (c & 4) ? rest.hi.z : rest.lo.z)));
+  }
+  return box;
+}
+
 }  // namespace marionette

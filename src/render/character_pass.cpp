@@ -23,7 +23,10 @@ void Renderer::Impl::upload_skin(const Frame& frame) {
 
 Aabb Renderer::Impl::character_bounds(const Frame& frame) const {
   Aabb bounds = posed_bounds(*frame.scene.skeleton, *frame.scene.pose);
-  if (frame.skinned) {
+  if (frame.skinned && !frame.scene.skin->link_bounds.empty()) {
+    // a mesh from a file: its links' boxes, posed (upload_skin made the bone transforms)
+    bounds.add(posed_skin_bounds(*frame.scene.skin, bones));
+  } else if (frame.skinned) {
     bounds.lo -= Vec3(kSkinBoundsMargin * frame.size);
     bounds.hi += Vec3(kSkinBoundsMargin * frame.size);
   }

@@ -17,6 +17,8 @@ Character::Character(Character&&) noexcept = default;
 Character& Character::operator=(Character&&) noexcept = default;
 
 void Character::set_model(Model model) {
+  // the skin was chosen (S) unless it was the last model's own mesh, shown by default
+  const bool skin_chosen = skin_visible_ && !(model_ && model_->mesh);
   other_solver_.reset();
   // the old solver refers to the old skeleton: replace it first
   solver_.reset();
@@ -26,7 +28,8 @@ void Character::set_model(Model model) {
   pose_ = Pose(model_->skeleton);
   animation_time_ = 0.0;
   residual_ = 0.0;
-  skin_.reset();
+  skin_ = model_->mesh;
+  skin_visible_ = model_->mesh ? true : skin_chosen;
 }
 
 void Character::set_mode(PoseMode mode) {
@@ -163,7 +166,7 @@ Result<void> Character::set_skin_visible(bool visible) {
       skin_visible_ = false;
       return make_error(made.error());
     }
-    skin_ = std::make_unique<SkinMesh>(std::move(made).value());
+    skin_ = std::make_shared<const SkinMesh>(std::move(made).value());
   }
   skin_visible_ = visible;
   return {};

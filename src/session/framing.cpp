@@ -18,7 +18,17 @@ constexpr double kStandingFraction = 0.25;
 Aabb model_view_bounds(const Model& model) {
   const Skeleton& s = model.skeleton;
   Pose pose(s);
-  Aabb box = posed_bounds(s, pose);
+  // the link shapes, and the model's own mesh where it has one (posed by its bone transforms)
+  std::vector<Rigid> bones;
+  const auto bounds_at = [&](const Pose& p) {
+    Aabb b = posed_bounds(s, p);
+    if (model.mesh) {
+      skin_bone_transforms(s, p, bones);
+      b.add(posed_skin_bounds(*model.mesh, bones));
+    }
+    return b;
+  };
+  Aabb box = bounds_at(pose);
   // the span of time the motion covers: a clip's keys, or a few of the longest sine periods
   double start = 0.0, span = 0.0;
   if (model.clip) {
@@ -32,7 +42,7 @@ Aabb model_view_bounds(const Model& model) {
     for (int k = 0; k <= kAnimationSamples; ++k) {
       sample_model_motion(model, start + span * k / kAnimationSamples, pose.q);
       forward_kinematics(s, pose);
-      box.add(posed_bounds(s, pose));
+      box.add(bounds_at(pose));
     }
   }
   if (box.empty()) return box;

@@ -4,6 +4,7 @@
 
 #include <filesystem>
 
+#include "marionette/formats/link_frames.hpp"
 #include "marionette/session/posing_session.hpp"
 
 namespace marionette {
@@ -27,8 +28,9 @@ void write_session_state(JsonWriter& json, const PosingSession& session) {
   for (int i = 0; i < static_cast<int>(session.pins().size()); ++i) {
     const Pin& pin = session.pins()[i];
     json.begin_object().key("link").value(model.skeleton.link(pin.link).name);
+    // in the link's own frame (a URDF link frame), as --pin takes it
     json.key("body_point");
-    write_vec(json, pin.p_body);
+    write_vec(json, frame_point_from_body(model, pin.link, pin.p_body));
     json.key("target");
     write_vec(json, pin.target);
     json.key("reached");

@@ -233,7 +233,8 @@ TEST(ModelFile, LoadErrorsForFiles) {
   EXPECT_EQ(load_model("/nonexistent/x.model").error(),
             "/nonexistent/x.model: cannot open (No such file or directory)");
   EXPECT_EQ(load_model("robot.stl").error(),
-            "robot.stl: unknown model file type '.stl' (expected .model, .urdf or .bvh)");
+            "robot.stl: unknown model file type '.stl' (expected .model, .urdf, .bvh, .gltf, "
+            ".glb, .fbx, .dae or .x)");
 }
 
 TEST(ModelFile, CrLfLineEndingsAreFine) {

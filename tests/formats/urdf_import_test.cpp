@@ -152,8 +152,13 @@ TEST(UrdfImport, ShapesMaterialsAndMass) {
 TEST(UrdfImport, NotesDampingAndAnimation) {
   const Model m = load_every_tag();
   ASSERT_EQ(m.notes.size(), 2u);
-  EXPECT_NE(m.notes[0].find("1 mesh visual not loaded"), std::string::npos) << m.notes[0];
-  EXPECT_NE(m.notes[0].find("'camera'"), std::string::npos) << m.notes[0];
+  // the camera's mesh is in a package nobody has: named, and its capsules kept
+  EXPECT_NE(m.notes[0].find("every_tag.urdf:116: mesh 'package://cameras/meshes/camera.dae' not "
+                            "drawn: package 'cameras' not found"),
+            std::string::npos)
+      << m.notes[0];
+  EXPECT_NE(m.notes[0].find("link 'camera' is drawn as capsules"), std::string::npos) << m.notes[0];
+  EXPECT_EQ(m.mesh, nullptr);
   EXPECT_NE(m.notes[1].find("<mimic> ignored"), std::string::npos) << m.notes[1];
   EXPECT_NE(m.notes[1].find("'camera_tilt'"), std::string::npos) << m.notes[1];
   EXPECT_EQ(m.damping, 0.002);

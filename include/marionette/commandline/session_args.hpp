@@ -15,7 +15,8 @@ namespace marionette::cli {
 constexpr int kMinViewportSide = 16;
 constexpr int kMaxViewportSide = 8192;
 
-// --model, --q, --time, --pin, --mode, --camera, --size, --com, --skin. With model_required false a
+// --model, --q, --time, --pin, --mode, --camera, --size, --com, --skin, --links, --package-path,
+// --animation. With model_required false a
 // missing --model means the character on number key 1 (models/bundled.list).
 std::vector<OptionSpec> session_options(bool model_required);
 
@@ -24,7 +25,7 @@ Result<Viewport> parse_size(std::string_view text);
 
 // The session the options describe, with the bundled list for the number keys. Errors are one
 // line naming the option (or the model file and line). Order of effect: model, size, mode, --time
-// (forward mode), --q, pins, --camera (else the default framing), --com, --skin.
+// (forward mode), --q, pins, --camera (else the default framing), --com, --skin or --links.
 Result<PosingSession> session_from_args(const ParsedArgs& args, const Viewport& default_size);
 
 }  // namespace marionette::cli

@@ -2,12 +2,14 @@
 // recommended damping), and where it came from.
 #pragma once
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "marionette/kinematics/skeleton.hpp"
 #include "marionette/motion/clip.hpp"
+#include "marionette/motion/skin.hpp"
 
 namespace marionette {
 
@@ -32,6 +34,14 @@ struct Model {
   // the forward-kinematics demo plays it instead of `animation`: sample_model_motion() (below)
   // picks whichever the model has. format_model() does not write it (clips have their own files).
   std::optional<Clip> clip;
+  std::string clip_name;  // the name the file gives that motion ("" if none)
+  // The character's own mesh from its file, drawn instead of the link shapes (skin.hpp: rest
+  // pose, world frame): an imported character's skin (bones and weights from the file) or a
+  // URDF's mesh visuals (each vertex on its link with weight 1). Null when the file has none.
+  std::shared_ptr<const SkinMesh> mesh;
+  // The frames a user sees and gives, per link (link_frames.hpp): a URDF's link frames. Empty
+  // when they are the body frames themselves.
+  std::vector<Mat3> body_from_frame;
 
   static constexpr double kDefaultDamping = 1e-3;
 };

@@ -10,6 +10,7 @@
 #include <string>
 #include <string_view>
 
+#include "marionette/formats/load_options.hpp"
 #include "marionette/formats/model.hpp"
 #include "marionette/numerics/result.hpp"
 
@@ -27,8 +28,9 @@ Result<Model> load_model_file(const std::filesystem::path& path);
 // Writes a .model file atomically (temporary file, then rename): on failure the old file is intact.
 Result<void> save_model_file(const Model& model, const std::filesystem::path& path);
 
-// Loads any supported character file, chosen by extension: .model, .urdf (urdf_import.hpp) or
-// .bvh (bvh.hpp: the skeleton, and its motion as Model::clip).
-Result<Model> load_model(const std::filesystem::path& path);
+// Loads any supported character file, chosen by extension: .model, .urdf (urdf_import.hpp),
+// .bvh (bvh.hpp: the skeleton, and its motion as Model::clip), or a skinned character's
+// .gltf, .glb, .fbx, .dae or .x (character_import.hpp).
+Result<Model> load_model(const std::filesystem::path& path, const LoadOptions& options = {});
 
 }  // namespace marionette

@@ -13,10 +13,17 @@
 // agree point for point; a revolute joint turns by q about its axis, a prismatic one slides by q
 // along it, as in URDF.
 //
+// The URDF link frames are kept as Model::body_from_frame (link_frames.hpp), so what the user
+// sees and gives (fk's world transforms, --pin body points, --orient) is in the link frames.
+//
 // The root link (the one that is no joint's child) becomes a fixed root joint named after it.
-// Meshes are not loaded: a link drawn only with meshes gets capsules between its joint and its
-// children's (bone_geometry.hpp), noted in one line in Model::notes. <mimic> is ignored (the joint
-// moves on its own), also noted.
+// <mesh filename scale> visuals are loaded (mesh_import.hpp; file names resolved as
+// mesh_paths.hpp says) into Model::mesh, each vertex riding on its link, in the mesh's colours
+// (else the visual's material, else grey). A link drawn only with meshes also gets capsules
+// between its joint and its children's (bone_geometry.hpp): they give it mass when it has no
+// <inertial>, are the rigid view of the window's S key, and are drawn instead of a mesh that
+// cannot be read (one note per such file in Model::notes). <collision> is never drawn. <mimic> is
+// ignored (the joint moves on its own), also noted.
 //
 // Marionette extension, ignored by other URDF readers: a top-level element
 //   <marionette damping="0.001">
@@ -34,15 +41,18 @@
 #include <filesystem>
 #include <string_view>
 
+#include "marionette/formats/load_options.hpp"
 #include "marionette/formats/model.hpp"
 #include "marionette/numerics/result.hpp"
 
 namespace marionette {
 
-// Parses URDF text; `file_name` is used in error messages, notes and Model::source.
-Result<Model> parse_urdf(std::string_view text, std::string_view file_name);
+// Parses URDF text; `file_name` is used in error messages, notes and Model::source, and its
+// folder is where relative mesh file names start.
+Result<Model> parse_urdf(std::string_view text, std::string_view file_name,
+                         const LoadOptions& options = {});
 
 // Reads a .urdf file.
-Result<Model> load_urdf_file(const std::filesystem::path& path);
+Result<Model> load_urdf_file(const std::filesystem::path& path, const LoadOptions& options = {});
 
 }  // namespace marionette

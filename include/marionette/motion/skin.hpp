@@ -30,6 +30,7 @@
 #include <vector>
 
 #include "marionette/kinematics/pose.hpp"
+#include "marionette/numerics/aabb.hpp"
 #include "marionette/numerics/result.hpp"
 
 namespace marionette {
@@ -61,7 +62,10 @@ struct SkinMesh {
   std::vector<std::array<int, 2>> rigid_shapes;
   int piece_count = 0;
   int link_count = 0;
-  double cell = 0.0;  // the finest grid cell used, metres
+  double cell = 0.0;  // the finest grid cell used, metres; 0 for a mesh read from a file
+  // Per link, the rest-pose box of the vertices it moves (weight > 0); empty for a made skin,
+  // whose extent the link shapes give (set_link_bounds fills it for meshes from files).
+  std::vector<Aabb> link_bounds;
   // A number no other SkinMesh made in this process has: renderers key their uploads on it.
   std::uint64_t serial = 0;
 
@@ -80,6 +84,16 @@ void skin_bone_transforms(const Skeleton& skeleton, const Pose& pose, std::vecto
 // transforms of skin_bone_transforms.
 void skin_vertices(const SkinMesh& skin, std::span<const Rigid> bones, std::vector<Vec3>& positions,
                    std::vector<Vec3>* normals = nullptr);
+
+// A serial number for a SkinMesh built elsewhere (a mesh read from a file).
+std::uint64_t new_skin_serial();
+
+// Fills skin.link_bounds from the vertices and their weights (link_count links).
+void set_link_bounds(SkinMesh& skin);
+
+// The posed box of a skin with link_bounds: each link's rest box moved by its bone transform
+// (skin_bone_transforms), an empty box when link_bounds is empty.
+Aabb posed_skin_bounds(const SkinMesh& skin, std::span<const Rigid> bones);
 
 // Whether shape `shape` of `link` is one of skin.rigid_shapes.
 bool is_rigid_shape(const SkinMesh& skin, int link, int shape);

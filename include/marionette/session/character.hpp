@@ -45,7 +45,9 @@ class Character {
 
   // Replaces the model: a new DLS solver (damping: the model's recommendation, clamped), no
   // constraints, the rest pose, the clock at 0, residual 0, no skin made (the mode stays). The
-  // chosen solver's name stays; reapply_solver() makes it for the new skeleton.
+  // chosen solver's name stays; reapply_solver() makes it for the new skeleton. A model with a
+  // mesh of its own (Model::mesh: an imported character's skin, a URDF's meshes) shows it as its
+  // skin; otherwise the skin stays visible if it was chosen for a character without one.
   void set_model(Model model);
   bool has_model() const { return model_ != nullptr; }
   const Model& model() const { return *model_; }
@@ -126,7 +128,7 @@ class Character {
   int ik_steps_ = kDefaultIkSteps;
   double residual_ = 0.0;
   bool skin_visible_ = false;
-  std::unique_ptr<SkinMesh> skin_;
+  std::shared_ptr<const SkinMesh> skin_;  // the model's own mesh, or one made for it
 };
 
 // The character's name in file names: the file stem of its model's source, or its skeleton's name
