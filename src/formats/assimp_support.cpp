@@ -84,6 +84,13 @@ double linear_from_srgb(double c) {
   return c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4);
 }
 
+Vec3 vertex_color(const SceneFile& file, const aiColor4D& c) {
+  const Vec3 rgb = glm::clamp(Vec3(c.r, c.g, c.b), Vec3(0.0), Vec3(1.0));
+  if (!is_finite(rgb)) return Vec3(0.0);
+  if (file.format.find("glTF") == std::string::npos) return rgb;
+  return {srgb_from_linear(rgb.x), srgb_from_linear(rgb.y), srgb_from_linear(rgb.z)};
+}
+
 bool material_color(const SceneFile& file, unsigned material, Vec3& srgb) {
   if (material >= file.scene->mNumMaterials) return false;
   const aiMaterial* m = file.scene->mMaterials[material];

@@ -49,6 +49,10 @@ Mat4 to_mat4(const aiMatrix4x4& m);
 // false when the material is assimp's default (the file has none) or gives no colour.
 bool material_color(const SceneFile& file, unsigned material, Vec3& srgb);
 
+// A vertex colour as sRGB in [0, 1] (glTF's COLOR_0 is linear; the other formats' are taken as
+// written).
+Vec3 vertex_color(const SceneFile& file, const aiColor4D& c);
+
 // The linear-to-sRGB curve and its inverse for one channel in [0, 1] (glTF's colours are linear).
 double srgb_from_linear(double c);
 double linear_from_srgb(double c);

@@ -78,9 +78,9 @@ double known_units(const Character& c) {
 double rest_height(const Character& c, const Mat3& axes) {
   double lo = INFINITY, hi = -INFINITY;
   const std::function<void(const aiNode*)> visit = [&](const aiNode* node) {
-    const Mat4 world = node_world(node);
     for (unsigned k = 0; k < node->mNumMeshes; ++k) {
       const aiMesh* mesh = c.file.scene->mMeshes[node->mMeshes[k]];
+      const Mat4 world = mesh_placement(c, node, mesh);
       for (unsigned v = 0; v < mesh->mNumVertices; ++v) {
         const aiVector3D& p = mesh->mVertices[v];
         const double z = (axes * Vec3(world * glm::dvec4(p.x, p.y, p.z, 1.0))).z;
@@ -117,7 +117,7 @@ std::string joint_name(const aiNode* node, std::set<std::string>& taken) {
 // The bones the meshes name, their nodes, and for each the mesh node and the offset matrix of the
 // first mesh (in node order) that names it.
 struct BoneBinding {
-  const aiNode* mesh_node = nullptr;
+  Mat4 placement{1.0};  // mesh_placement of the mesh
   Mat4 offset{1.0};
 };
 
@@ -138,7 +138,7 @@ void choose_joints(Character& c) {
           continue;
         }
         if (!bones.count(bone_node))
-          bones[bone_node] = {node, assets::to_mat4(bone->mOffsetMatrix)};
+          bones[bone_node] = {mesh_placement(c, node, mesh), assets::to_mat4(bone->mOffsetMatrix)};
       }
     }
     for (unsigned i = 0; i < node->mNumChildren; ++i) visit(node->mChildren[i]);
@@ -185,7 +185,7 @@ void choose_joints(Character& c) {
     const Mat4 local = assets::to_mat4(node->mTransformation);
     if (j.bone) {
       const BoneBinding& b = bones.at(node);
-      j.bind_file = node_world(b.mesh_node) * glm::inverse(b.offset);
+      j.bind_file = b.placement * glm::inverse(b.offset);
     } else {
       j.bind_file = parent >= 0 ? c.joints[static_cast<std::size_t>(parent)].bind_file * local
                                 : node_world(node);
@@ -222,6 +222,12 @@ Mat4 node_world(const aiNode* node) {
   for (const aiNode* n = node; n; n = n->mParent)
     world = assets::to_mat4(n->mTransformation) * world;
   return world;
+}
+
+Mat4 mesh_placement(const Character& c, const aiNode* node, const aiMesh* mesh) {
+  if (mesh->mNumBones == 0 || c.file.format.find("FBX") != std::string::npos)
+    return node_world(node);
+  return Mat4(1.0);
 }
 
 int nearest_joint(const Character& c, const aiNode* node) {

@@ -45,6 +45,12 @@ Mat3 rotation_part(const Mat4& m);
 // A node's world transform in the file's own (default) pose.
 Mat4 node_world(const aiNode* node);
 
+// Where a mesh held by `node` sits at the bind pose, in the file's space: a skinned mesh's vertices
+// are skinned as W_j offset_j p (assimp's contract), which leaves the node's transform out (glTF,
+// Collada, DirectX) except for FBX, whose importer folds it into the offsets; so the node's world
+// transform for FBX and for meshes without bones, the identity for other skinned meshes.
+Mat4 mesh_placement(const Character& c, const aiNode* node, const aiMesh* mesh);
+
 // The nearest joint at or above `node`, or -1.
 int nearest_joint(const Character& c, const aiNode* node);
 

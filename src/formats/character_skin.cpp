@@ -1,5 +1,7 @@
 // The skin of an imported character (character_import.hpp): every mesh's vertices at rest,
 //   p = sum_j w_j K_j p_mesh,   K_j = C B_j offset_j   (normals by the blended matrix's cofactor),
+// B_j = P offset_j^-1 with P where the mesh sits (mesh_placement), so K_j = C P for every bone of
+// a consistent file;
 // with the file's weights cut to kSkinInfluences per vertex and renormalised; a mesh without
 // bones rides rigidly on its node's nearest joint. Colours are vertex colours, else the
 // material's.
@@ -40,8 +42,9 @@ Result<void> append_mesh(Character& c, const aiNode* node, const aiMesh* mesh, S
     const JointNode& j = c.joints[static_cast<std::size_t>(node_joint)];
     // the node's place relative to its joint in the default pose, carried to the joint's bind
     const Mat4 relative = glm::inverse(node_world(j.node)) * node_world(node);
-    const bool above = nearest_joint(c, node) < 0;
-    k.push_back(c.conversion * (above ? node_world(node) : j.bind_file * relative));
+    // a skinned mesh's unweighted vertices stay where the mesh sits at the bind pose
+    const bool above = nearest_joint(c, node) < 0 || mesh->mNumBones > 0;
+    k.push_back(c.conversion * (above ? mesh_placement(c, node, mesh) : j.bind_file * relative));
     joint_of_matrix.push_back(node_joint);
   }
   std::vector<std::vector<Influence>> influences(mesh->mNumVertices);
@@ -123,8 +126,7 @@ Result<void> append_mesh(Character& c, const aiNode* node, const aiMesh* mesh, S
     }
     skin.normals.push_back(n);
     if (mesh->mColors[0]) {
-      const aiColor4D& col = mesh->mColors[0][v];
-      skin.colors.push_back(glm::clamp(Vec3(col.r, col.g, col.b), Vec3(0.0), Vec3(1.0)));
+      skin.colors.push_back(assets::vertex_color(c.file, mesh->mColors[0][v]));
     } else {
       skin.colors.push_back(material);
     }

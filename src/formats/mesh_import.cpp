@@ -42,8 +42,7 @@ void append_node(const assets::SceneFile& file, const aiNode* node, const Mat4& 
       }
       out.normals.push_back(n);
       if (mesh->mColors[0]) {
-        const aiColor4D& c = mesh->mColors[0][v];
-        out.colors.push_back(glm::clamp(Vec3(c.r, c.g, c.b), Vec3(0.0), Vec3(1.0)));
+        out.colors.push_back(assets::vertex_color(file, mesh->mColors[0][v]));
       } else {
         out.colors.push_back(material);
       }
@@ -66,12 +65,19 @@ void append_node(const assets::SceneFile& file, const aiNode* node, const Mat4& 
 }  // namespace
 
 Result<TriangleMesh> load_mesh_file(const std::filesystem::path& path, const Vec3& fallback) {
+  std::string ext = path.extension().string();
+  for (char& ch : ext) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+  // assimp's other readers are not all safe on bad files (one allocates for a minute)
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    return assets::file_error(path, "is a directory, expected a file");
+  if (ext != ".stl" && ext != ".obj" && ext != ".dae" && ext != ".gltf" && ext != ".glb")
+    return assets::file_error(
+        path, "unsupported mesh format '" + ext + "' (expected .stl, .obj, .dae, .gltf or .glb)");
   assets::ReadSettings settings;
   settings.keep_collada_up_axis = false;
   settings.bones = false;
   // STL holds one normal per facet: shade smoothly across edges gentler than this
-  std::string ext = path.extension().string();
-  for (char& ch : ext) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
   if (ext == ".stl") settings.smoothing_angle = kStlSmoothingDegrees;
   Result<assets::SceneFile> file = assets::read_scene(path, settings);
   if (!file) return make_error(file.error());

@@ -11,8 +11,10 @@
 //
 // Rest pose = bind pose. Marionette's rest body frames are world-aligned at each joint centre
 // (skeleton.hpp), so with C the file-to-world conversion below and B_j a bone's bind transform
-// in the file (G_mesh * inverse(offset_j), offset_j the inverse bind matrix; a non-bone's is its
-// parent's times its own node transform):
+// in the file (P * inverse(offset_j), offset_j the inverse bind matrix, P where the mesh sits: the
+// identity, as glTF, Collada and DirectX skin a mesh without its node's transform, or for FBX the
+// mesh node's world transform, which assimp's FBX reader folds into the offsets; a non-bone's is
+// its parent's times its own node transform):
 //   c_j = translation(C B_j),   R_Bj = rotation(C B_j)   (scale taken out)
 // and at any animated pose, with W_j the node's world transform from the animated hierarchy,
 //   world_from_body_j = [rotation(C W_j) R_Bj^T | translation(C W_j)]
@@ -22,7 +24,8 @@
 // Marionette's joints rotate only: an animation that moves a non-root joint away from its bind
 // offset keeps the bind offset (noted, with the largest difference).
 //
-// Skin. Each mesh's vertices at rest: p = sum_j w_j (C B_j offset_j) p_mesh (normals likewise),
+// Skin. Each mesh's vertices at rest: p = sum_j w_j (C B_j offset_j) p_mesh = C P p_mesh (normals
+// likewise),
 // with the file's weights, at most kSkinInfluences per vertex (the largest kept, renormalised; a
 // note counts the vertices cut); a bone that is no node of the hierarchy is dropped and its
 // weight shared among the vertex's others (noted). A mesh without bones rides on its node's

@@ -1,5 +1,6 @@
-// Mesh files (STL, OBJ with its MTL, Collada .dae, glTF 2.0 .gltf/.glb and whatever else assimp
-// reads) as one triangle mesh with colours, for a URDF's <mesh> visuals.
+// Mesh files (STL, OBJ with its MTL, Collada .dae, glTF 2.0 .gltf/.glb) as one triangle mesh with
+// colours, for a URDF's <mesh> visuals. Other extensions are refused: not every assimp reader is
+// safe on a bad file (assimp's own invalid/OutOfMemory.off keeps one allocating for a minute).
 //
 // Every mesh of the file is put in the file's frame through its node transforms (Collada's
 // <unit> applied, its <up_axis> ignored, as ROS tools read robot meshes) and joined into one
