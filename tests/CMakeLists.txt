@@ -58,15 +58,25 @@ marionette_add_test(motion_tests LABELS motion LIBS marionette_motion SOURCES
 marionette_add_test(formats_tests LABELS formats LIBS marionette_formats SOURCES
   formats/bone_geometry_test.cpp
   formats/bvh_test.cpp
+  formats/character_import_test.cpp
   formats/clip_file_test.cpp
   formats/file_io_test.cpp
+  formats/gltf_export_test.cpp
+  formats/mesh_import_test.cpp
+  formats/mesh_paths_test.cpp
   formats/model_file_test.cpp
   formats/model_list_test.cpp
   formats/model_test.cpp
   formats/models_test.cpp
   formats/text_test.cpp
   formats/urdf_import_test.cpp
+  formats/urdf_meshes_test.cpp
 )
+# the character tests compute their reference straight from assimp's scene; the URDF mesh tests
+# run tests/tools/urdf_fk.py
+find_package(assimp REQUIRED CONFIG)
+target_link_libraries(formats_tests PRIVATE assimp::assimp)
+target_compile_definitions(formats_tests PRIVATE MARIONETTE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # the camera and picking, without a GL context
 marionette_add_test(view_tests LABELS view LIBS marionette_view SOURCES
   view/camera_test.cpp
@@ -103,6 +113,22 @@ marionette_add_test(cli_tests LABELS cli LIBS marionette_cli SOURCES
   cli/solve_solver_test.cpp
 )
 add_dependencies(cli_tests marionette)
+
+# glTF files checked by tools installed at pinned versions into the build folder by
+# tests/tools/install_test_tools.sh (the Khronos validator from npm, pygltflib + numpy from PyPI),
+# run first as a fixture; without them these tests skip, and fail under CI=true.
+set(MARIONETTE_TEST_TOOLS_DIR ${CMAKE_BINARY_DIR}/test-tools)
+add_test(NAME test_tools.install
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/install_test_tools.sh ${MARIONETTE_TEST_TOOLS_DIR})
+set_tests_properties(test_tools.install PROPERTIES FIXTURES_SETUP gltf_tools LABELS cli TIMEOUT 600)
+add_executable(gltf_tools_tests cli/gltf_tools_test.cpp)
+target_link_libraries(gltf_tools_tests PRIVATE marionette_test_support GTest::gtest_main
+  marionette_formats marionette_kinematics marionette_warnings)
+target_compile_definitions(gltf_tools_tests PRIVATE MARIONETTE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  MARIONETTE_TEST_TOOLS_DIR="${MARIONETTE_TEST_TOOLS_DIR}")
+gtest_discover_tests(gltf_tools_tests DISCOVERY_TIMEOUT 60
+  PROPERTIES LABELS cli FIXTURES_REQUIRED gltf_tools TIMEOUT 600)
+add_dependencies(gltf_tools_tests marionette)
 
 # The graphics layers' tests, when those layers were built (cmake/Graphics.cmake). Mesa, X11 and
 # GLFW keep some allocations to process exit: LeakSanitizer is told to ignore those libraries

@@ -40,13 +40,15 @@ void on_key(GLFWwindow* w, int key, int, int action, int mods) {
   }
   if (action != GLFW_PRESS) return;
   if ((mods & GLFW_MOD_CONTROL) != 0) {
-    // Ctrl: the clip file and undo; no plain key acts with Ctrl held
+    // Ctrl: the clip file, the glTF export and undo; no plain key acts with Ctrl held
     const bool shift = (mods & GLFW_MOD_SHIFT) != 0;
     Result<void> done;
     if (key == GLFW_KEY_S)
       done = session.save_clip();
     else if (key == GLFW_KEY_O)
       done = session.load_clip();
+    else if (key == GLFW_KEY_E)
+      done = session.export_gltf();
     else if (key == GLFW_KEY_Z && !shift)
       session.undo();
     else if ((key == GLFW_KEY_Z && shift) || key == GLFW_KEY_Y)

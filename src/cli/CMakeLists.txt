@@ -5,6 +5,7 @@ marionette_add_layer(cli
   compare_command.cpp
   damping_study_command.cpp
   export_bvh_command.cpp
+  export_gltf_command.cpp
   fk_command.cpp
   ik_protocol_command.cpp
   solve_command.cpp

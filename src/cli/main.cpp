@@ -13,6 +13,7 @@ namespace marionette::cli {
 Command fk_command();
 Command solve_command();
 Command export_bvh_command();
+Command export_gltf_command();
 Command compare_command();
 Command damping_study_command();
 Command ik_protocol_command();
@@ -35,7 +36,7 @@ const std::vector<Command>& all_commands() {
 #ifdef MARIONETTE_HAVE_WINDOW
       window_command(),
 #endif
-      fk_command(),      solve_command(),         export_bvh_command(),
+      fk_command(),      solve_command(),         export_bvh_command(),  export_gltf_command(),
       compare_command(), damping_study_command(), ik_protocol_command(),
 #ifdef MARIONETTE_HAVE_HEADLESS
       render_command(),  record_command(),        demo_command(),

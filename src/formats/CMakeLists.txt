@@ -13,6 +13,8 @@ marionette_add_layer(formats
   character_skin.cpp
   clip_file.cpp
   file_io.cpp
+  gltf_container.cpp
+  gltf_export.cpp
   json_writer.cpp
   link_frames.cpp
   mesh_import.cpp
@@ -25,6 +27,7 @@ marionette_add_layer(formats
   model_file_shapes.cpp
   model_file_writer.cpp
   model_list.cpp
+  shape_mesh.cpp
   text.cpp
   urdf_attributes.cpp
   urdf_frames.cpp

@@ -1,7 +1,7 @@
 # session: the posing session (everything the window does, without a window) as a façade over its
 # parts (the character, the mouse gestures, the pins, the animator, the clip files, balance,
 # walking, recording, the status line, the state JSON), the character's framing, demo scripts and
-# their runner.
+# their runner, the glTF export of what the session shows.
 marionette_add_layer(session
   animator.cpp
   balance_control.cpp
@@ -10,6 +10,7 @@ marionette_add_layer(session
   demo_runner.cpp
   demo_script.cpp
   framing.cpp
+  gltf_session_export.cpp
   modes.cpp
   mouse_gestures.cpp
   pins.cpp

@@ -248,7 +248,7 @@ void solver_section(PosingSession& session) {
 
 const char* const kKeyHelp =
     "1-9 model  Space FK/IK  R reset  C clear pins\n"
-    "K key  P play  Ctrl+S/O save/load  V record\n"
+    "K key  P play  Ctrl+S/O/E save/load/glTF  V record\n"
     "Ctrl+Z undo  Ctrl+Shift+Z redo  B balance\n"
     "G walk  arrows steer  S skin  H help  Esc quit";
 

@@ -244,6 +244,14 @@ class PosingSession {
   // Whether the clip has changes since it was last saved or loaded.
   bool clip_modified() const { return clip_files_.modified(animator_.revision()); }
 
+  // --- glTF export (Ctrl+E; gltf_export.hpp)
+  // clip_path() with the extension .glb.
+  std::filesystem::path gltf_path() const;
+  // Writes the character as drawn (the skin when it is shown, else the rigid shapes) and the
+  // clip (this one if it has keys, else the model's own motion) as glTF 2.0 to gltf_path(),
+  // atomically; info() says what was written, status() why not.
+  Result<void> export_gltf();
+
   // --- autosave (the clip, every interval, atomically, to a recovery file per character)
   static constexpr double kDefaultAutosaveSeconds = ClipFiles::kDefaultAutosaveSeconds;
   // Autosave is off until a directory is set (the window sets one; tests use their own).
