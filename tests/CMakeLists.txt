@@ -91,6 +91,7 @@ marionette_add_test(session_tests LABELS session LIBS marionette_session SOURCES
   session/demo_script_test.cpp
   session/framing_test.cpp
   session/mouse_gestures_test.cpp
+  session/own_mesh_session_test.cpp
   session/pins_test.cpp
   session/posing_session_animator_test.cpp
   session/posing_session_skin_test.cpp
@@ -108,11 +109,14 @@ marionette_add_test(cli_tests LABELS cli LIBS marionette_cli SOURCES
   cli/compare_command_test.cpp
   cli/damping_study_command_test.cpp
   cli/export_bvh_command_test.cpp
+  cli/export_gltf_command_test.cpp
   cli/fk_command_test.cpp
   cli/solve_command_test.cpp
   cli/solve_solver_test.cpp
+  cli/urdf_link_frames_test.cpp
 )
 add_dependencies(cli_tests marionette)
+target_compile_definitions(cli_tests PRIVATE MARIONETTE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # glTF files checked by tools installed at pinned versions into the build folder by
 # tests/tools/install_test_tools.sh (the Khronos validator from npm, pygltflib + numpy from PyPI),
@@ -158,6 +162,7 @@ if(TARGET marionette_headless)
   marionette_add_gl_test(headless_tests LABELS render LIBS marionette_headless marionette_render
     marionette_ui marionette_session marionette_view marionette_media SOURCES
     headless/golden_test.cpp
+    headless/mesh_render_test.cpp
     headless/record_command_test.cpp
     headless/render_command_test.cpp
     headless/renderer_test.cpp

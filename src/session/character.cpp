@@ -17,8 +17,6 @@ Character::Character(Character&&) noexcept = default;
 Character& Character::operator=(Character&&) noexcept = default;
 
 void Character::set_model(Model model) {
-  // the skin was chosen (S) unless it was the last model's own mesh, shown by default
-  const bool skin_chosen = skin_visible_ && !(model_ && model_->mesh);
   other_solver_.reset();
   // the old solver refers to the old skeleton: replace it first
   solver_.reset();
@@ -28,8 +26,9 @@ void Character::set_model(Model model) {
   pose_ = Pose(model_->skeleton);
   animation_time_ = 0.0;
   residual_ = 0.0;
+  // a model's own mesh is shown; for the others, the skin as last chosen (S) for one of them
   skin_ = model_->mesh;
-  skin_visible_ = model_->mesh ? true : skin_chosen;
+  skin_visible_ = model_->mesh ? true : skin_chosen_;
 }
 
 void Character::set_mode(PoseMode mode) {
@@ -169,6 +168,7 @@ Result<void> Character::set_skin_visible(bool visible) {
     skin_ = std::make_shared<const SkinMesh>(std::move(made).value());
   }
   skin_visible_ = visible;
+  if (!model_->mesh) skin_chosen_ = visible;
   return {};
 }
 

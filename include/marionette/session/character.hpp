@@ -47,7 +47,7 @@ class Character {
   // constraints, the rest pose, the clock at 0, residual 0, no skin made (the mode stays). The
   // chosen solver's name stays; reapply_solver() makes it for the new skeleton. A model with a
   // mesh of its own (Model::mesh: an imported character's skin, a URDF's meshes) shows it as its
-  // skin; otherwise the skin stays visible if it was chosen for a character without one.
+  // skin; any other shows the skin if it was last chosen (S) for a character without such a mesh.
   void set_model(Model model);
   bool has_model() const { return model_ != nullptr; }
   const Model& model() const { return *model_; }
@@ -128,6 +128,7 @@ class Character {
   int ik_steps_ = kDefaultIkSteps;
   double residual_ = 0.0;
   bool skin_visible_ = false;
+  bool skin_chosen_ = false;  // the skin as last shown or hidden on a model without its own mesh
   std::shared_ptr<const SkinMesh> skin_;  // the model's own mesh, or one made for it
 };
 
