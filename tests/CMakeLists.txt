@@ -178,8 +178,8 @@ if(TARGET marionette_app)
   app/frame_schedule_test.cpp)
   # real windows under Xvfb: one at a time
   marionette_add_gl_test(window_e2e_tests LABELS app LOCK xvfb LIBS marionette_session
-    marionette_media marionette_view marionette_motion SOURCES app/window_e2e_test.cpp
-    app/window_skin_e2e_test.cpp app/xvfb_driver.cpp)
+    marionette_media marionette_view marionette_motion SOURCES app/window_assets_e2e_test.cpp
+    app/window_e2e_test.cpp app/window_skin_e2e_test.cpp app/xvfb_driver.cpp)
 endif()
 
 # formatting is part of the suite, so CI checks it
