@@ -62,8 +62,20 @@ if(TARGET marionette_headless)
   target_link_libraries(marionette_frame_bench PRIVATE marionette_headless marionette_render
     marionette_ui marionette_session marionette_formats benchmark::benchmark
     marionette_warnings)
+  # a 114k-triangle meshed robot for the whole-frame table and the load time (5.4 MB of meshes)
+  find_package(Python3 COMPONENTS Interpreter)
+  set(_bench_models ${CMAKE_BINARY_DIR}/bench-models)
+  if(Python3_Interpreter_FOUND)
+    add_custom_command(OUTPUT ${_bench_models}/meshed_arm_100k.urdf
+      COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/make_meshed_arm.py --segments 92
+              --name meshed_arm_100k --out-dir ${_bench_models}
+      DEPENDS ${PROJECT_SOURCE_DIR}/scripts/make_meshed_arm.py ${PROJECT_SOURCE_DIR}/models/panda_like.urdf
+      COMMENT "writing the 114k-triangle meshed robot for the frame benchmark")
+    add_custom_target(bench_models DEPENDS ${_bench_models}/meshed_arm_100k.urdf)
+    add_dependencies(marionette_frame_bench bench_models)
+  endif()
   target_compile_definitions(marionette_frame_bench PRIVATE
-    MARIONETTE_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
+    MARIONETTE_MODELS_DIR="${PROJECT_SOURCE_DIR}/models" MARIONETTE_BENCH_MODELS_DIR="${_bench_models}")
   set_target_properties(marionette_frame_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
   if(MARIONETTE_TESTS)
     add_test(NAME frame_bench_smoke COMMAND marionette_frame_bench --benchmark_min_time=0

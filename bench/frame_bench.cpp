@@ -6,7 +6,10 @@
 // One benchmark per character, wall time per frame (llvmpipe draws on its own threads, so the
 // CPU time of this thread would miss most of the drawing). Counters split the frame: ik_ms (the
 // solver steps) and draw_ms (draw, finish and read back the pixels, which the window does not
-// do: the window's frame is a little cheaper than this).
+// do: the window's frame is a little cheaper than this). Besides the bundled characters: a
+// 114k-triangle meshed robot (scripts/make_meshed_arm.py --segments 92, written into the build
+// folder), and loading it and a 54-joint skinned character (assimp-testmodels' X/BCN_Epileptic.X)
+// from their files (load/..., wall time per load).
 #include <benchmark/benchmark.h>
 
 #include <chrono>
@@ -112,6 +115,23 @@ void frame(benchmark::State& state, const std::filesystem::path& model_path) {
   state.counters["residual_mm"] = 1000.0 * session.residual();
 }
 
+// Loading a character file, the whole of load_model (reading, meshes, skin, clips).
+void load(benchmark::State& state, const std::filesystem::path& model_path) {
+  std::size_t triangles = 0;
+  for (auto _ : state) {
+    const Clock::time_point t0 = Clock::now();
+    Result<Model> model = load_model(model_path);
+    if (!model) {
+      state.SkipWithError(model.error().c_str());
+      return;
+    }
+    triangles = model->mesh ? model->mesh->triangle_count() : 0;
+    state.SetIterationTime(ms_since(t0) / 1000.0);
+    state.counters["joints"] = model->skeleton.joint_count();
+  }
+  state.counters["triangles"] = static_cast<double>(triangles);
+}
+
 }  // namespace
 }  // namespace marionette
 
@@ -123,13 +143,26 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "marionette_frame_bench: %s\n", list.error().c_str());
     return 1;
   }
-  for (const ModelListEntry& e : list->entries) {
-    const std::string name = "frame/" + e.path.stem().string();
-    benchmark::RegisterBenchmark(name.c_str(), frame, e.path)
+  std::vector<std::filesystem::path> characters;
+  for (const ModelListEntry& e : list->entries) characters.push_back(e.path);
+  // the big meshed robot, when the build wrote it
+  const std::filesystem::path big =
+      std::filesystem::path(MARIONETTE_BENCH_MODELS_DIR) / "meshed_arm_100k.urdf";
+  if (std::filesystem::exists(big)) characters.push_back(big);
+  for (const std::filesystem::path& path : characters) {
+    const std::string name = "frame/" + path.stem().string();
+    benchmark::RegisterBenchmark(name.c_str(), frame, path)
         ->UseManualTime()
         ->Unit(benchmark::kMillisecond)
         ->MinTime(1.0);
   }
+  const std::filesystem::path skinned = "/usr/share/assimp/models/X/BCN_Epileptic.X";
+  for (const std::filesystem::path& path : {big, skinned})
+    if (std::filesystem::exists(path))
+      benchmark::RegisterBenchmark(("load/" + path.stem().string()).c_str(), load, path)
+          ->UseManualTime()
+          ->Unit(benchmark::kMillisecond)
+          ->MinTime(1.0);
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   benchmark::RunSpecifiedBenchmarks();

@@ -118,7 +118,9 @@ def main():
     frame_path = os.path.join(out_dir, "frame.json")
     if os.path.exists(frame_path):
         with open(frame_path) as f:
-            frames = [b for b in json.load(f)["benchmarks"] if b.get("aggregate_name") == "median"]
+            medians = [b for b in json.load(f)["benchmarks"] if b.get("aggregate_name") == "median"]
+        frames = [b for b in medians if b["run_name"].startswith("frame/")]
+        loads = [b for b in medians if b["run_name"].startswith("load/")]
         lines.append("## Whole frame (IK + draw at 800x600, llvmpipe)\n")
         lines.append("bench/frame_bench.cpp: the posing window's frame, headless: 10 pins dragged along small "
                      "circles, the window's IK steps per frame (PosingSession::update), then the scene and the "
@@ -131,6 +133,18 @@ def main():
             lines.append(f"| {name} | {b['real_time']:.2f} | {b['ik_ms']:.3f} | {b['draw_ms']:.2f} | "
                          f"{b['residual_mm']:.1f} |")
         lines.append("")
+        if loads:
+            lines.append("## Loading assets\n")
+            lines.append("bench/frame_bench.cpp: load_model of a file, whole (read through assimp, meshes, skin, "
+                         "clips), medians of the repetitions, wall time; the limit is 1 s. meshed_arm_100k is "
+                         "scripts/make_meshed_arm.py --segments 92 (5.4 MB of STL and OBJ), BCN_Epileptic the "
+                         "54-joint skinned character of Debian's assimp-testmodels.\n")
+            lines.append("| file | load (ms) | joints | triangles |")
+            lines.append("|---|---|---|---|")
+            for b in loads:
+                lines.append(f"| {b['run_name'].split('/')[1]} | {b['real_time']:.1f} | {b['joints']:.0f} | "
+                             f"{b['triangles']:.0f} |")
+            lines.append("")
     for extra in ["memory.md"]:
         path = os.path.join(out_dir, extra)
         if os.path.exists(path):

@@ -9,10 +9,11 @@ binary STL, named in the URDF by package://meshed_arm/meshes/LINK_MATERIAL.stl w
 <material>. The gripper (panda_hand, with its fingers) is one Wavefront OBJ with an MTL file giving
 its two colours, so the bundled set shows both kinds of mesh file. Standard library only.
 
-  scripts/make_meshed_arm.py [--segments N] [--out-dir DIR]
+  scripts/make_meshed_arm.py [--segments N] [--out-dir DIR] [--name NAME]
 
 --segments (default 32) is the number of facets around a cylinder; the benchmark writes a
-100k-triangle version with --segments 200 into its build folder.
+114k-triangle version (--segments 92 --name meshed_arm_100k, 5.4 MB of meshes) into its build folder.
+--name (default meshed_arm) names the robot, its URDF file and its package.
 """
 import argparse
 import math
@@ -160,21 +161,23 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--segments", type=int, default=32)
     ap.add_argument("--out-dir", default=MODELS)
+    ap.add_argument("--name", default="meshed_arm")
     args = ap.parse_args()
     source = ET.parse(os.path.join(MODELS, "panda_like.urdf")).getroot()
     colours = {m.get("name"): m.find("color").get("rgba") for m in source.findall("material")}
-    package = os.path.join(args.out_dir, "meshed_arm")
+    name = args.name
+    package = os.path.join(args.out_dir, name)
     os.makedirs(os.path.join(package, "meshes"), exist_ok=True)
     with open(os.path.join(package, "package.xml"), "w") as f:
-        f.write('<?xml version="1.0"?>\n<package format="3">\n  <name>meshed_arm</name>\n'
+        f.write('<?xml version="1.0"?>\n<package format="3">\n  <name>' + name + '</name>\n'
                 '  <version>1.0.0</version>\n  <description>Meshes of Marionette\'s bundled meshed '
                 'arm (scripts/make_meshed_arm.py)</description>\n  <maintainer email="none@example.com">'
                 'Marionette</maintainer>\n  <license>MIT</license>\n</package>\n')
     gripper = ("panda_hand",)
     hand_parts = []
-    robot = ET.Element("robot", name="meshed_arm")
-    for name, rgba in colours.items():
-        ET.SubElement(ET.SubElement(robot, "material", name=name), "color", rgba=rgba)
+    robot = ET.Element("robot", name=name)
+    for material, rgba in colours.items():
+        ET.SubElement(ET.SubElement(robot, "material", name=material), "color", rgba=rgba)
     for element in source:
         if element.tag == "link":
             link = ET.SubElement(robot, "link", name=element.get("name"))
@@ -194,25 +197,25 @@ def main():
                 write_stl(os.path.join(package, "meshes", file), mesh, file)
                 visual = ET.SubElement(link, "visual")
                 geometry = ET.SubElement(visual, "geometry")
-                ET.SubElement(geometry, "mesh", filename="package://meshed_arm/meshes/" + file)
+                ET.SubElement(geometry, "mesh", filename="package://" + name + "/meshes/" + file)
                 ET.SubElement(visual, "material", name=material)
                 collision = ET.SubElement(link, "collision")
                 ET.SubElement(ET.SubElement(collision, "geometry"), "mesh",
-                              filename="package://meshed_arm/meshes/" + file)
+                              filename="package://" + name + "/meshes/" + file)
         elif element.tag != "material":
             robot.append(element)
-    write_gripper(robot, hand_parts, package, colours)
+    write_gripper(robot, hand_parts, package, colours, name)
     ET.indent(robot)
     text = ET.tostring(robot, encoding="unicode")
     header = ('<?xml version="1.0"?>\n<!-- Marionette\'s bundled meshed robot, written by '
               'scripts/make_meshed_arm.py: the kinematics, limits and\n     inertials of '
               'panda_like.urdf, its links drawn with meshes from the package meshed_arm (binary '
               'STL,\n     the gripper one OBJ with its MTL colours). -->\n')
-    with open(os.path.join(args.out_dir, "meshed_arm.urdf"), "w") as f:
+    with open(os.path.join(args.out_dir, name + ".urdf"), "w") as f:
         f.write(header + text + "\n")
 
 
-def write_gripper(robot, parts, package, colours):
+def write_gripper(robot, parts, package, colours, name):
     """The hand and its fingers (panda_hand's primitives) as one OBJ whose MTL gives the two
     colours; the URDF names it by a path relative to its own folder."""
     by_material = {}
@@ -226,7 +229,7 @@ def write_gripper(robot, parts, package, colours):
             f.write("newmtl %s\nKd %s %s %s\nKa 0 0 0\nKs 0.2 0.2 0.2\nNs 40\n\n" % (material, r, g, b))
     hand = next(l for l in robot.findall("link") if l.get("name") == "panda_hand")
     visual = ET.SubElement(hand, "visual")
-    ET.SubElement(ET.SubElement(visual, "geometry"), "mesh", filename="meshed_arm/meshes/hand.obj")
+    ET.SubElement(ET.SubElement(visual, "geometry"), "mesh", filename=name + "/meshes/hand.obj")
 
 
 if __name__ == "__main__":

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstdio>
 #include <functional>
 #include <set>
 
@@ -74,8 +75,9 @@ double known_units(const Character& c) {
   return 0.0;
 }
 
-// The height (along the world's z) of every mesh vertex placed by its node, rotated by `axes`.
-double rest_height(const Character& c, const Mat3& axes) {
+// The lowest and highest z of every mesh vertex where it sits at the bind pose, rotated by `axes`
+// (file units).
+std::pair<double, double> rest_span(const Character& c, const Mat3& axes) {
   double lo = INFINITY, hi = -INFINITY;
   const std::function<void(const aiNode*)> visit = [&](const aiNode* node) {
     for (unsigned k = 0; k < node->mNumMeshes; ++k) {
@@ -91,7 +93,7 @@ double rest_height(const Character& c, const Mat3& axes) {
     for (unsigned i = 0; i < node->mNumChildren; ++i) visit(node->mChildren[i]);
   };
   visit(c.file.scene->mRootNode);
-  return hi >= lo ? hi - lo : 0.0;
+  return hi >= lo ? std::make_pair(lo, hi) : std::make_pair(0.0, 0.0);
 }
 
 // Whether `node` or anything below it holds a mesh.
@@ -253,14 +255,23 @@ Result<Model> load_character_file(const std::filesystem::path& path, const LoadO
   c.file = std::move(file).value();
   if (c.file.scene->mNumMeshes == 0) return c.error("holds no meshes (expected a skinned mesh)");
 
-  // file space to world: the axes, then the units
+  // file space to world: the axes, then the units, then up onto the floor if it sinks below it
   const Mat3 axes = axes_rotation(c);
+  const auto [lowest, highest] = rest_span(c, axes);
   double metres = known_units(c);
   if (metres == 0.0) {
-    const double h = rest_height(c, axes);
+    const double h = highest - lowest;
     metres = h <= kMetresHeightUpTo ? 1.0 : h <= kCentimetresHeightUpTo ? 0.01 : 0.001;
   }
+  const double lift = lowest < 0.0 ? -lowest * metres : 0.0;
   c.conversion = Mat4(metres * axes);
+  c.conversion[3] = glm::dvec4(0.0, 0.0, lift, 1.0);
+  if (lift > 0.0) {
+    char note[160];
+    std::snprintf(note, sizeof note,
+                  ": lifted %.3g m onto the floor (its lowest point at rest was below it)", lift);
+    c.notes.push_back(path.string() + note);
+  }
 
   choose_joints(c);
   if (static_cast<int>(c.joints.size()) > kMaxSkinBones)

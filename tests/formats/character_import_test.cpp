@@ -104,9 +104,10 @@ struct Reference {
   aiMatrix4x4 world(const aiNode* n, const aiAnimation* a, double tick) const {
     return n->mParent ? world(n->mParent, a, tick) * local(n, a, tick) : local(n, a, tick);
   }
-  std::vector<std::optional<Vec3>> skin(
-      const aiAnimation* a, double tick,
-      const std::function<Vec3(const aiVector3D&)>& to_world) const {
+  // (every_vertex: those with more than four influences too)
+  std::vector<std::optional<Vec3>> skin(const aiAnimation* a, double tick,
+                                        const std::function<Vec3(const aiVector3D&)>& to_world,
+                                        bool every_vertex = false) const {
     std::vector<std::optional<Vec3>> out;
     const std::function<void(const aiNode*)> visit = [&](const aiNode* node) {
       for (unsigned k = 0; k < node->mNumMeshes; ++k) {
@@ -131,7 +132,7 @@ struct Reference {
           }
         }
         for (unsigned v = 0; v < mesh->mNumVertices; ++v) {
-          if (count[v] == 0 || count[v] > 4 || lost[v])
+          if (count[v] == 0 || (count[v] > 4 && !every_vertex) || lost[v])
             out.push_back(std::nullopt);
           else
             out.push_back(to_world(sum[v] / static_cast<ai_real>(total[v])));
@@ -159,13 +160,17 @@ void expect_skin_follows_file(const std::string& file, double scale, double tole
   const aiAnimation* a = ref.scene->mAnimations[0];
   const double tps = a->mTicksPerSecond > 0 ? a->mTicksPerSecond : 25.0;
   int compared = 0;
+  std::optional<double> lift;
   for (const ClipKey& key : m.clip->keys) {
     const std::vector<Vec3> ours = marionette_skin_at(m, key);
     const std::vector<std::optional<Vec3>> theirs = ref.skin(a, key.time * tps, y_up(scale));
     ASSERT_EQ(ours.size(), theirs.size());
     for (std::size_t v = 0; v < ours.size(); ++v) {
       if (!theirs[v]) continue;
-      ASSERT_LT(norm(ours[v] - *theirs[v]), tolerance)
+      // a character whose rest pose sinks below the floor is lifted onto it: the same vertical
+      // shift for every vertex at every key, found at the first one
+      if (!lift) lift = ours[v].z - theirs[v]->z;
+      ASSERT_LT(norm(ours[v] - *theirs[v] - Vec3(0, 0, *lift)), tolerance)
           << file << " vertex " << v << " at " << key.time << " s: (" << ours[v].x << " "
           << ours[v].y << " " << ours[v].z << ") against (" << theirs[v]->x << " " << theirs[v]->y
           << " " << theirs[v]->z << ")";
@@ -173,6 +178,14 @@ void expect_skin_follows_file(const std::string& file, double scale, double tole
     }
   }
   EXPECT_GT(compared, 0);
+  // lifted only as far as the floor: then the lowest point at rest is on it
+  ASSERT_TRUE(lift.has_value());
+  EXPECT_GE(*lift, -tolerance);
+  if (*lift > tolerance) {
+    double lowest = INFINITY;
+    for (const Vec3& p : m.mesh->positions) lowest = std::min(lowest, p.z);
+    EXPECT_NEAR(lowest, 0.0, 1e-9) << file;
+  }
 }
 
 TEST(CharacterImport, SimpleSkinRestPoseIsItsBindPose) {
@@ -212,6 +225,7 @@ TEST(CharacterImport, FbxIsCentimetresYUpAndFollowsTheFile) {
   Aabb box;
   for (const Vec3& p : m.mesh->positions) box.add(p);
   EXPECT_NEAR(box.hi.z - box.lo.z, 2 * 0.916667, 1e-3);  // the file's y extent, now z
+  EXPECT_NEAR(box.lo.z, 0.0, 1e-6);                      // lifted onto the floor
   EXPECT_NEAR(box.hi.y - box.lo.y, 2 * 0.916667, 1e-3);
   EXPECT_NEAR(box.lo.x, -36.42, 0.01);
   EXPECT_NEAR(box.hi.x, 34.79, 0.01);

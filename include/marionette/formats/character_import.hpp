@@ -43,7 +43,9 @@
 // centimetres per unit). The file's up becomes +z, its front -y (facing the default camera), its
 // right +x (x -> x, y -> z, z -> -y for y-up). Units: glTF is metres; FBX's UnitScaleFactor / 100;
 // Collada's <unit> (assimp applies it); DirectX and the others have none, so, as for BVH, the rest
-// height h (file units) picks metres (h <= 3), centimetres (h <= 300) or millimetres.
+// height h (file units) picks metres (h <= 3), centimetres (h <= 300) or millimetres. A character
+// whose lowest point at rest is below the floor (its origin at the pelvis) is lifted onto it
+// (noted): C = translate(0, 0, lift) * scale * rotation.
 //
 // Errors, one line naming the file: what assimp could not read, no meshes, non-finite data, more
 // joints than the skin's kMaxSkinBones, too many triangles, an --animation the file lacks.
