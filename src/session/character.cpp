@@ -26,7 +26,9 @@ void Character::set_model(Model model) {
   pose_ = Pose(model_->skeleton);
   animation_time_ = 0.0;
   residual_ = 0.0;
-  skin_.reset();
+  // a model's own mesh is shown; for the others, the skin as last chosen (S) for one of them
+  skin_ = model_->mesh;
+  skin_visible_ = model_->mesh ? true : skin_chosen_;
 }
 
 void Character::set_mode(PoseMode mode) {
@@ -163,9 +165,10 @@ Result<void> Character::set_skin_visible(bool visible) {
       skin_visible_ = false;
       return make_error(made.error());
     }
-    skin_ = std::make_unique<SkinMesh>(std::move(made).value());
+    skin_ = std::make_shared<const SkinMesh>(std::move(made).value());
   }
   skin_visible_ = visible;
+  if (!model_->mesh) skin_chosen_ = visible;
   return {};
 }
 
