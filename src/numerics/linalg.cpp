@@ -1,6 +1,7 @@
 #include "marionette/numerics/linalg.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cassert>
 #include <cmath>
 #include <utility>
@@ -51,14 +52,35 @@ namespace {
 
 // The LU kernels, written once: with kN > 0 the size is a compile-time constant and the compiler
 // unrolls the loops (the IK step's systems are mostly 3 x 3 to 6 x 6); kN = 0 takes n at run time.
+// The row scales of the singularity test: on the stack for the fixed sizes, else a buffer kept
+// per thread, so a factorisation allocates only when it meets a larger n than before.
+template <int kN>
+struct RowScales {
+  std::array<double, kN> values;
+  double* get(int) { return values.data(); }
+};
+template <>
+struct RowScales<0> {
+  double* get(int n) {
+    thread_local std::vector<double> buffer;
+    if (buffer.size() < static_cast<std::size_t>(n)) buffer.resize(static_cast<std::size_t>(n));
+    return buffer.data();
+  }
+};
+
 template <int kN>
 bool lu_factor_impl(double* a, int runtime_n, int* pivots) {
   const int n = kN > 0 ? kN : runtime_n;
-  // scale for the singularity test: the largest entry of the input
-  double scale = 0.0;
-  for (int i = 0; i < n * n; ++i) scale = std::max(scale, std::abs(a[i]));
-  const double threshold = kSingularPivotRelative * scale;
-  if (!(scale > 0.0) || !std::isfinite(scale)) return false;
+  // each row's scale for the singularity test: its largest entry in the input (a zero row, or
+  // one that is not finite, is singular)
+  RowScales<kN> storage;
+  double* scale = storage.get(n);
+  for (int i = 0; i < n; ++i) {
+    double s = 0.0;
+    for (int j = 0; j < n; ++j) s = std::max(s, std::abs(a[i * n + j]));
+    if (!(s > 0.0) || !std::isfinite(s)) return false;
+    scale[i] = s;
+  }
 
   for (int k = 0; k < n; ++k) {
     // partial pivoting: bring the largest |a(i,k)|, i >= k, to the diagonal
@@ -69,9 +91,12 @@ bool lu_factor_impl(double* a, int runtime_n, int* pivots) {
       if (v > best) best = v, p = i;
     }
     pivots[k] = p;
-    if (!(best > threshold)) return false;
-    if (p != k)
+    // singular: the pivot is lost in the rounding of its own row
+    if (!(best > kSingularPivotRelative * scale[p])) return false;
+    if (p != k) {
       for (int j = 0; j < n; ++j) std::swap(a[k * n + j], a[p * n + j]);
+      std::swap(scale[k], scale[p]);
+    }
 
     // eliminate below the pivot; multipliers are stored in place (the unit-lower L), and the
     // pivot's reciprocal replaces it on the diagonal so solves multiply instead of divide
@@ -110,23 +135,27 @@ void lu_solve_impl(const double* lu, int runtime_n, const int* pivots, double* b
 
 bool lu_solve_3x3(double* a, double* b) {
   // the same steps as lu_factor + lu_solve for n = 3, written out (the IK step's one-pin system)
-  double scale = 0.0;
-  for (int i = 0; i < 9; ++i) scale = std::max(scale, std::abs(a[i]));
-  if (!(scale > 0.0) || !std::isfinite(scale)) return false;
-  const double threshold = kSingularPivotRelative * scale;
+  double s[3];
+  for (int i = 0; i < 3; ++i) {
+    s[i] = std::max({std::abs(a[3 * i]), std::abs(a[3 * i + 1]), std::abs(a[3 * i + 2])});
+    if (!(s[i] > 0.0) || !std::isfinite(s[i])) return false;
+  }
   double* r0 = a;
   double* r1 = a + 3;
   double* r2 = a + 6;
+  double s0 = s[0], s1 = s[1], s2 = s[2];  // each row's scale, swapped with it
   double b0 = b[0], b1 = b[1], b2 = b[2];
   // column 0: pivot, then eliminate rows 1 and 2
   if (std::abs(r1[0]) > std::abs(r0[0]) && std::abs(r1[0]) >= std::abs(r2[0])) {
     std::swap(r0, r1);
     std::swap(b0, b1);
+    std::swap(s0, s1);
   } else if (std::abs(r2[0]) > std::abs(r0[0])) {
     std::swap(r0, r2);
     std::swap(b0, b2);
+    std::swap(s0, s2);
   }
-  if (!(std::abs(r0[0]) > threshold)) return false;
+  if (!(std::abs(r0[0]) > kSingularPivotRelative * s0)) return false;
   const double inv0 = 1.0 / r0[0];
   const double l1 = r1[0] * inv0, l2 = r2[0] * inv0;
   double a11 = r1[1] - l1 * r0[1], a12 = r1[2] - l1 * r0[2];
@@ -138,13 +167,14 @@ bool lu_solve_3x3(double* a, double* b) {
     std::swap(a11, a21);
     std::swap(a12, a22);
     std::swap(b1, b2);
+    std::swap(s1, s2);
   }
-  if (!(std::abs(a11) > threshold)) return false;
+  if (!(std::abs(a11) > kSingularPivotRelative * s1)) return false;
   const double inv1 = 1.0 / a11;
   const double l = a21 * inv1;
   a22 -= l * a12;
   b2 -= l * b1;
-  if (!(std::abs(a22) > threshold)) return false;
+  if (!(std::abs(a22) > kSingularPivotRelative * s2)) return false;
   // back-substitution
   const double x2 = b2 / a22;
   const double x1 = (b1 - a12 * x2) * inv1;

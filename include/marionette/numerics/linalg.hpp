@@ -3,8 +3,12 @@
 // it, and 1 / u_kk on it (so solves multiply rather than divide).
 //
 // Contract: lu_factor returns false when a pivot is at or below kSingularPivotRelative times the
-// largest absolute entry of the input (the matrix is numerically singular); the factor is then not
-// to be used. Solves never divide by a pivot that failed this test.
+// scale of its row (the largest absolute entry of that row of the input): the matrix is then
+// numerically singular, and the factor is not to be used. The test is relative to each row's own
+// scale, so a matrix whose rows differ in scale but which row scaling makes well conditioned
+// (diag(1e20, 1), a system of metres and radians) factors; one whose rows are dependent to within
+// rounding does not. A row of zeros, or any entry that is not finite, is singular. Solves never
+// divide by a pivot that failed this test.
 #pragma once
 
 #include <algorithm>
@@ -14,10 +18,10 @@
 
 namespace marionette {
 
-// A pivot this small relative to the matrix's largest entry means "singular". 1e-14 sits two orders
-// above double rounding (2.2e-16) so that exactly singular matrices, which factor to pivots of a
-// few ulps, are caught, while an 8x8 Hilbert matrix (condition 1.5e10, smallest pivot ~1e-10) is
-// not.
+// A pivot this small relative to its row's scale means "singular". 1e-14 sits two orders above
+// double rounding (2.2e-16) so that exactly singular matrices, which factor to pivots of a few
+// ulps of their rows, are caught, while an 8x8 Hilbert matrix (condition 1.5e10, smallest pivot
+// ~1e-10 against a row scale of 1/8) is not.
 constexpr double kSingularPivotRelative = 1e-14;
 
 class Matrix {
@@ -58,30 +62,34 @@ bool lu_factor(double* a, int n, int* pivots);
 void lu_solve(const double* lu, int n, const int* pivots, double* b);
 
 // Solves the 3 x 3 row-major system a x = b in place (b becomes x) by LU with partial pivoting,
-// written out for the IK step's one-pin case; `a` is overwritten. Same singularity test and result
-// as lu_factor + lu_solve (up to rounding); false if singular.
+// written out for the IK step's one-pin case; `a` is overwritten. Same singularity test (each pivot
+// against its row's scale) and result as lu_factor + lu_solve (up to rounding); false if singular.
 bool lu_solve_3x3(double* a, double* b);
 
 // Solves the symmetric 3 x 3 system A x = b in place (b becomes x) by LDL^T without pivoting, for
 // the IK step's damped one-pin system (positive definite); `a` holds the six distinct entries
-// a00 a01 a02 a11 a12 a22. False if a pivot d_k is at or below kSingularPivotRelative times the
-// largest absolute entry (numerically singular, indefinite, or not finite); b is then unchanged.
+// a00 a01 a02 a11 a12 a22. False if a pivot d_k is at or below kSingularPivotRelative times its
+// diagonal entry a_kk (the scale of row k of a positive definite matrix: |a_kj| <= sqrt(a_kk
+// a_jj)), or a_kk is not positive: numerically singular, indefinite, or not finite; b is then
+// unchanged. As for lu_factor, diag(1e20, 1, 1) solves.
 inline bool ldlt_solve_3x3(const double* a, double* b) {
-  double scale = 0.0;
-  for (int i = 0; i < 6; ++i) scale = std::max(scale, std::abs(a[i]));
-  // a NaN or infinity anywhere makes some pivot test below fail
-  const double threshold = kSingularPivotRelative * scale;
+  // every entry finite, or no answer (a NaN would slip through the comparisons below)
+  for (int i = 0; i < 6; ++i)
+    if (!std::isfinite(a[i])) return false;
+  const auto singular = [](double d, double diagonal) {
+    return !(diagonal > 0.0) || !(d > kSingularPivotRelative * diagonal);
+  };
   // A = L D L^T, L unit lower with l10, l20, l21
   const double d0 = a[0];
-  if (!(d0 > threshold)) return false;
+  if (singular(d0, a[0])) return false;
   const double inv0 = 1.0 / d0;
   const double l10 = a[1] * inv0, l20 = a[2] * inv0;
   const double d1 = a[3] - l10 * a[1];
-  if (!(d1 > threshold)) return false;
+  if (singular(d1, a[3])) return false;
   const double inv1 = 1.0 / d1;
   const double l21 = (a[4] - l20 * a[1]) * inv1;
   const double d2 = a[5] - l20 * a[2] - l21 * l21 * d1;
-  if (!(d2 > threshold)) return false;
+  if (singular(d2, a[5])) return false;
   // L z = b, then x = L^-T D^-1 z
   const double z0 = b[0], z1 = b[1] - l10 * z0, z2 = b[2] - l20 * z0 - l21 * z1;
   const double x2 = z2 / d2;
