@@ -28,6 +28,23 @@ bool Parser::parse_joint_header() {
     return fail("unknown joint type " + in_quotes(tok_[2]) +
                 " (expected revolute, prismatic, spherical, free or fixed)");
   j.desc.parent = joints_.empty() ? -1 : -2;  // -2: not given yet
+  // DOF names as Skeleton::dof_name makes them: NAME, or NAME.x / NAME.tx for multi-DOF joints
+  static const char* const kSpherical[] = {".x", ".y", ".z"};
+  static const char* const kFree[] = {".tx", ".ty", ".tz", ".rx", ".ry", ".rz"};
+  const int dofs = joint_dof_count(j.desc.type);
+  for (int k = 0; k < dofs; ++k) {
+    const std::string dof = j.desc.name + (j.desc.type == JointType::kSpherical ? kSpherical[k]
+                                           : j.desc.type == JointType::kFree    ? kFree[k]
+                                                                                : "");
+    const auto [it, fresh] = dof_owner_.emplace(dof, static_cast<int>(joints_.size()));
+    if (!fresh) {
+      const PendingJoint& other = joints_[static_cast<std::size_t>(it->second)];
+      return fail("DOF name " + in_quotes(dof) + " of joint " + in_quotes(j.desc.name) +
+                  " is also a DOF of " + joint_type_name(other.desc.type) + " joint " +
+                  in_quotes(other.desc.name) + " (line " + std::to_string(other.line) +
+                  "): clips name DOFs, so no two may share a name");
+    }
+  }
   index_[j.desc.name] = static_cast<int>(joints_.size());
   joints_.push_back(std::move(j));
   return true;

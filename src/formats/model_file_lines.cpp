@@ -66,6 +66,9 @@ bool Parser::vec3_at(std::size_t i, Vec3& out, bool angle, const char* what) {
 
 bool Parser::name_at(std::size_t i, std::string& out, const char* what) {
   if (!is_valid_utf8(tok_[i])) return fail(std::string(what) + " is not valid UTF-8");
+  if (has_control_character(tok_[i]))
+    return fail(std::string(what) + " " + in_quotes(tok_[i]) +
+                " has a control character (names are printable words)");
   out = std::string(tok_[i]);
   return true;
 }
@@ -85,6 +88,12 @@ bool Parser::parse_line(std::string_view line) {
   }
   if (key == "name" || key == "density" || key == "damping") {
     if (!joints_.empty()) return fail(in_quotes(key) + " must come before the first joint");
+    // one of each: a second one would silently win
+    int& first = header_lines_[std::string(key)];
+    if (first > 0)
+      return fail("a second " + in_quotes(key) + " line (the first is line " +
+                  std::to_string(first) + ")");
+    first = line_;
     if (key == "name") {
       if (tok_.size() < 2) return fail("expected a model name after 'name'");
       // the name is the rest of the line, comments stripped
@@ -93,6 +102,9 @@ bool Parser::parse_line(std::string_view line) {
           static_cast<std::size_t>(tok_.back().data() + tok_.back().size() - line.data());
       name_ = std::string(line.substr(start, stop - start));
       if (!is_valid_utf8(name_)) return fail("model name is not valid UTF-8");
+      if (has_control_character(name_))
+        return fail("model name " + in_quotes(name_) +
+                    " has a control character (a tab, an escape, ...)");
       return true;
     }
     if (!want_values(key, 1, "one number")) return false;

@@ -89,6 +89,9 @@ class Parser {
   double damping_ = Model::kDefaultDamping;
   std::vector<PendingJoint> joints_;
   std::map<std::string, int, std::less<>> index_;
+  // DOF name -> the joint it belongs to (no two DOF may share a name: clips name them)
+  std::map<std::string, int, std::less<>> dof_owner_;
+  std::map<std::string, int, std::less<>> header_lines_;  // name, density, damping -> line
   std::vector<PendingAnimation> animation_;
 };
 

@@ -48,12 +48,19 @@ bool Parser::parse_shape(PendingJoint& j, ShapeType type) {
       if (!vec(s.size, false, "a positive length in metres", have_size)) return false;
       if (!(s.size.x > 0 && s.size.y > 0 && s.size.z > 0))
         return fail(shape + " " + size_key + " must be positive");
+      for (std::size_t k = 0; k < 3; ++k)
+        if (s.size[static_cast<int>(k)] < kMinShapeSize)
+          return fail(shape + " " + size_key + " must be " + std::string(kMinShapeSizeText) +
+                      ", got " + in_quotes(tok_[i - 3 + k]));
     } else if (k == "radius" && (type == ShapeType::kSphere || segment)) {
       if (have_size) return fail("duplicate 'radius' in " + shape);
       have_size = true;
       if (i >= tok_.size()) return fail("expected a radius after 'radius'");
       if (!number_at(i++, s.size.x, false, "a positive radius in metres")) return false;
       if (!(s.size.x > 0.0)) return fail(shape + " radius must be positive");
+      if (s.size.x < kMinShapeSize)
+        return fail(shape + " radius must be " + std::string(kMinShapeSizeText) + ", got " +
+                    in_quotes(tok_[i - 1]));
       s.size.y = s.size.z = s.size.x;
     } else if (k == "rotate" && (type == ShapeType::kBox || type == ShapeType::kEllipsoid)) {
       if (!vec(s.rpy, true, "an angle (radians, or degrees as 30deg)", dummy)) return false;
@@ -73,6 +80,8 @@ bool Parser::parse_shape(PendingJoint& j, ShapeType type) {
       return fail(shape + " needs 'from X Y Z to X Y Z radius R'");
     if (type == ShapeType::kCylinder && s.from == s.to)
       return fail("cylinder needs two different end points");
+    if (type == ShapeType::kCylinder && norm(s.to - s.from) < kMinShapeSize)
+      return fail("cylinder's end points must be " + std::string(kMinShapeSizeText) + " apart");
   } else if (!have_center || !have_size) {
     return fail(shape + " needs 'center X Y Z " + size_key +
                 (type == ShapeType::kSphere ? " R'" : " X Y Z'"));

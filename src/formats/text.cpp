@@ -60,6 +60,14 @@ std::optional<std::vector<double>> parse_number_list(std::string_view text, char
   return out;
 }
 
+bool has_control_character(std::string_view text) {
+  for (const char ch : text) {
+    const auto c = static_cast<unsigned char>(ch);
+    if (c < 0x20 || c == 0x7f) return true;
+  }
+  return false;
+}
+
 bool within_file_range(double value) {
   return std::abs(value) <= kMaxFileNumber;
 }

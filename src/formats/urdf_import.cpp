@@ -41,12 +41,38 @@ std::string xml_error_text(const XMLDocument& doc) {
   }
 }
 
+// The first element in document order that is a xacro macro, property, include, call, ...
+// (<xacro:...>), or null. Iterative: a deep document does not recurse.
+const XMLElement* first_xacro_element(const XMLDocument& doc) {
+  const XMLElement* e = doc.RootElement();
+  while (e) {
+    if (std::string_view(e->Name()).rfind("xacro:", 0) == 0) return e;
+    // next in document order: the first child, else the next sibling of e or of an ancestor
+    if (const XMLElement* child = e->FirstChildElement()) {
+      e = child;
+      continue;
+    }
+    while (e && !e->NextSiblingElement()) {
+      const tinyxml2::XMLNode* up = e->Parent();
+      e = up ? up->ToElement() : nullptr;
+    }
+    if (e) e = e->NextSiblingElement();
+  }
+  return nullptr;
+}
+
 }  // namespace
 
 Result<Model> UrdfParser::run() {
   XMLDocument doc;
   if (doc.Parse(text_.data(), text_.size()) != tinyxml2::XML_SUCCESS) {
     fail(std::max(doc.ErrorLineNum(), 1), xml_error_text(doc));
+    return make_error(error_);
+  }
+  // unexpanded xacro would load as a robot without its macros' links and joints
+  if (const XMLElement* x = first_xacro_element(doc)) {
+    fail(x->GetLineNum(),
+         "xacro is not URDF; run xacro first (found <" + std::string(x->Name()) + ">)");
     return make_error(error_);
   }
   if (!parse_document(doc)) return make_error(error_);

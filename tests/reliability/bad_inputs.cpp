@@ -144,6 +144,30 @@ std::vector<BadInput> make_cases() {
        "1: expected the format version after 'marionette-model', got 4 values"},
       {"model_million_joints", "model", "", "300001: too many joints (at most 100000)",
        million_joint_model},
+      // names a line break, tab or escape would corrupt when written back (issue 17, item 5)
+      {"model_escape_in_joint_name", "model", "joint a\x1b[31m revolute\n",
+       "1: joint name 'a\\x1b[31m' has a control character (names are printable words)"},
+      {"model_nul_in_joint_name", "model", std::string("joint a\0b revolute\n", 19),
+       "1: joint name 'a\\x00b' has a control character (names are printable words)"},
+      {"model_delete_in_link_name", "model", kModel + "  link arm\x7f\n",
+       "4: link name 'arm\\x7f' has a control character (names are printable words)"},
+      {"model_tab_in_model_name", "model", "name my\tarm\n" + kModel,
+       "1: model name 'my\\tarm' has a control character (a tab, an escape, ...)"},
+      {"model_dof_names_clash", "model",
+       "joint hip spherical\n  center 0 0 0\njoint hip.x revolute\n  parent hip\n  center 0 0 1\n"
+       "  axis 1 0 0\n",
+       "3: DOF name 'hip.x' of joint 'hip.x' is also a DOF of spherical joint 'hip' (line 1): "
+       "clips name DOFs, so no two may share a name"},
+      {"model_second_name", "model", "name One\nname Two\n" + kModel,
+       "2: a second 'name' line (the first is line 1)"},
+      {"model_second_damping", "model", "damping 0.01\nname Arm\ndamping 0.02\n" + kModel,
+       "3: a second 'damping' line (the first is line 1)"},
+      {"model_denormal_radius", "model", kModel + "  sphere center 0 0 0 radius 1e-320\n",
+       "4: sphere radius must be at least 1e-6 m, got '1e-320'"},
+      {"model_tiny_box", "model", kModel + "  box center 0 0 0 size 0.1 1e-7 0.1\n",
+       "4: box size must be at least 1e-6 m, got '1e-7'"},
+      {"model_tiny_capsule", "model", kModel + "  capsule from 0 0 0 to 0 0 1 radius 5e-7\n",
+       "4: capsule radius must be at least 1e-6 m, got '5e-7'"},
 
       // ---- .urdf
       {"urdf_empty", "urdf", "", "1: empty file (expected a <robot> element)"},
@@ -223,6 +247,19 @@ std::vector<BadInput> make_cases() {
        "4: link name is not valid UTF-8"},
       {"urdf_million_links", "urdf", "", "100002: too many links (at most 100000)",
        million_link_urdf},
+      // unexpanded xacro would load as a robot without its macros (issue 17, item 5)
+      {"urdf_xacro_macro", "urdf",
+       kUrdf +
+           "  <xacro:macro name=\"arm\" params=\"side\">\n    <link name=\"${side}_arm\"/>\n"
+           "  </xacro:macro>\n" +
+           kUrdfEnd,
+       "4: xacro is not URDF; run xacro first (found <xacro:macro>)"},
+      {"urdf_xacro_nested", "urdf",
+       kUrdf +
+           "  <link name=\"arm\">\n    <visual>\n      <xacro:insert_block name=\"shape\"/>\n"
+           "    </visual>\n  </link>\n" +
+           kUrdfEnd,
+       "6: xacro is not URDF; run xacro first (found <xacro:insert_block>)"},
 
       // ---- .bvh
       {"bvh_empty", "bvh", "", "1: expected 'HIERARCHY' as the first line, the file is empty"},

@@ -17,8 +17,20 @@ namespace marionette {
 // that every length, mass, norm and transform computed from such numbers stays finite (1e300 is a
 // double, but two of them apart overflow a distance).
 inline constexpr double kMaxFileNumber = 1e9;
-// How loaders say it in their errors.
+// How loaders say it in their errors. The command line keeps every number a user gives to the
+// same cap (commandline/cli_values.hpp), so nothing computed from user input overflows.
 inline constexpr std::string_view kFileNumberRange = "within +-1e9";
+
+// The smallest size, radius or length of a shape in a file, metres (a micrometre): a smaller one
+// is no visible shape (its volume, 1e-18 m^3 and below, is lost to rounding in a link's mass), and
+// one near the bottom of the double range (1e-320, a denormal) breaks the geometry's maths.
+inline constexpr double kMinShapeSize = 1e-6;
+// How loaders say it.
+inline constexpr std::string_view kMinShapeSizeText = "at least 1e-6 m";
+
+// Whether `text` holds a control character (below 0x20, or DEL 0x7f): names in files may not,
+// since a line break or a tab would end the name or the line when written back.
+bool has_control_character(std::string_view text);
 
 // The finite number the whole of `text` spells, or nullopt.
 std::optional<double> parse_number(std::string_view text);
