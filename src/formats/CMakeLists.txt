@@ -7,6 +7,7 @@ marionette_add_layer(formats
   bvh_import.cpp
   clip_file.cpp
   file_io.cpp
+  interrupt_cleanup.cpp
   json_writer.cpp
   model.cpp
   model_file.cpp

@@ -23,6 +23,12 @@ constexpr double kDefaultFps = 30.0;
 constexpr double kEvenSpacingTolerance = 1e-9;
 // Rotation channels of every joint: Zrotation Xrotation Yrotation, R = Rz Rx Ry.
 constexpr std::array<int, 3> kEulerOrder = {2, 0, 1};
+// Indentation stops growing at this depth (tabs), so the file stays linear in the joint count on
+// a long chain (readers go by the braces, not the indentation).
+constexpr int kMaxIndent = 32;
+// The most motion values (frames x channels) a file is given, about 200 MB of text: a clip of
+// 10 minutes at 30 fps on a 60-channel character is 1.1 million.
+constexpr double kMaxMotionValues = 2e7;
 
 Vec3 from_world(const Vec3& v) {
   return {v.x, v.z, -v.y};
@@ -127,38 +133,58 @@ class Writer {
  public:
   Writer(const Skeleton& s, double units) : s_(s), units_(units) {}
 
+  // The HIERARCHY section, written without recursion (a chain may have 100000 joints): a stack
+  // of joints to open, each followed by its closing brace once its children are written.
   std::string hierarchy() {
     out_ << "HIERARCHY\n";
-    joint(0, 0);
+    struct Item {
+      int joint, depth;
+      bool close;
+    };
+    std::vector<Item> stack = {{0, 0, false}};
+    while (!stack.empty()) {
+      const Item item = stack.back();
+      stack.pop_back();
+      const int i = item.joint;
+      if (item.close) {
+        if (s_.children(i).empty()) end_site(leaf_tip(s_, i), item.depth + 1);
+        out_ << indent(item.depth) << "}\n";
+        continue;
+      }
+      const Kind kind = kind_of(s_, i);
+      if (kind == Kind::kEndSite) {
+        end_site(s_.offset_in_parent(i), item.depth);
+        continue;
+      }
+      const std::string pad = indent(item.depth);
+      out_ << pad << (kind == Kind::kRoot ? "ROOT " : "JOINT ") << bvh_name(s_.joint_name(i))
+           << "\n";
+      out_ << pad << "{\n" << pad << "\tOFFSET ";
+      put_vec3(out_, units_ * from_world(s_.offset_in_parent(i)));
+      out_ << "\n" << pad << "\tCHANNELS ";
+      if (kind == Kind::kRotation)
+        out_ << "3 Zrotation Xrotation Yrotation\n";
+      else
+        out_ << "6 Xposition Yposition Zposition Zrotation Xrotation Yrotation\n";
+      order_.push_back(i);
+      // the closing brace after the children, which come off the stack in order
+      stack.push_back({i, item.depth, true});
+      const std::span<const int> children = s_.children(i);
+      for (std::size_t c = children.size(); c-- > 0;)
+        stack.push_back({children[c], item.depth + 1, false});
+    }
     return out_.str();
   }
   // joints with channels, in file order
   const std::vector<int>& order() const { return order_; }
 
  private:
-  void joint(int i, int depth) {
-    const std::string pad(static_cast<std::size_t>(depth), '\t');
-    const Kind kind = kind_of(s_, i);
-    if (kind == Kind::kEndSite) {
-      end_site(s_.offset_in_parent(i), depth);
-      return;
-    }
-    out_ << pad << (kind == Kind::kRoot ? "ROOT " : "JOINT ") << bvh_name(s_.joint_name(i)) << "\n";
-    out_ << pad << "{\n" << pad << "\tOFFSET ";
-    put_vec3(out_, units_ * from_world(s_.offset_in_parent(i)));
-    out_ << "\n" << pad << "\tCHANNELS ";
-    if (kind == Kind::kRotation)
-      out_ << "3 Zrotation Xrotation Yrotation\n";
-    else
-      out_ << "6 Xposition Yposition Zposition Zrotation Xrotation Yrotation\n";
-    order_.push_back(i);
-    for (int c : s_.children(i)) joint(c, depth + 1);
-    if (s_.children(i).empty()) end_site(leaf_tip(s_, i), depth + 1);
-    out_ << pad << "}\n";
+  static std::string indent(int depth) {
+    return std::string(static_cast<std::size_t>(std::min(depth, kMaxIndent)), '\t');
   }
 
   void end_site(const Vec3& offset, int depth) {
-    const std::string pad(static_cast<std::size_t>(depth), '\t');
+    const std::string pad = indent(depth);
     out_ << pad << "End Site\n" << pad << "{\n" << pad << "\tOFFSET ";
     put_vec3(out_, units_ * from_world(offset));
     out_ << "\n" << pad << "}\n";
@@ -205,9 +231,16 @@ Result<std::string> format_bvh(const Skeleton& skeleton, const Clip& clip,
     const double fps = options.fps > 0.0 ? options.fps : kDefaultFps;
     frame_time = 1.0 / fps;
     const double count = std::floor(clip.duration() * fps + 1e-9) + 1.0;
-    constexpr double kMaxFrames = 1e7;
-    if (count > kMaxFrames)
-      return make_error("BVH export: " + format_number(count) + " frames is too many");
+    double channels = 0.0;
+    for (int i = 0; i < skeleton.joint_count(); ++i)
+      channels += kind_of(skeleton, i) == Kind::kEndSite    ? 0.0
+                  : kind_of(skeleton, i) == Kind::kRotation ? 3.0
+                                                            : 6.0;
+    if (count * channels > kMaxMotionValues)
+      return make_error("BVH export: " + format_number(count) + " frames of " +
+                        format_number(channels) + " channels is more than the " +
+                        format_number(kMaxMotionValues) +
+                        " motion values a file may hold (fewer frames per second?)");
     for (int f = 0; f < static_cast<int>(count); ++f) {
       std::vector<double> q;
       sample_clip(skeleton, clamped, clip.start_time() + f * frame_time, q);

@@ -23,13 +23,22 @@ void append_bytes(void* context, void* data, int size) {
 
 }  // namespace
 
-#ifdef MARIONETTE_HAVE_STB
 Result<void> write_png(const Image& image, const std::filesystem::path& path) {
+  Result<AtomicFile> file = AtomicFile::create(path);
+  if (!file) return make_error(file.error());
+  return write_png(image, *file);
+}
+
+#ifdef MARIONETTE_HAVE_STB
+Result<void> write_png(const Image& image, AtomicFile& file) {
   std::string bytes;
   if (!stbi_write_png_to_func(append_bytes, &bytes, image.width, image.height, 3, image.rgb.data(),
-                              image.width * 3))
-    return make_error(path.string() + ": cannot encode the PNG");
-  return write_file_atomic(path, bytes);
+                              image.width * 3)) {
+    file.discard();
+    return make_error(file.path().string() + ": cannot encode the PNG");
+  }
+  if (Result<void> w = file.write(bytes); !w) return w;
+  return file.commit();
 }
 
 Result<Image> read_png(const std::filesystem::path& path) {
@@ -46,8 +55,9 @@ Result<Image> read_png(const std::filesystem::path& path) {
 }
 
 #else
-Result<void> write_png(const Image&, const std::filesystem::path& path) {
-  return make_error(path.string() +
+Result<void> write_png(const Image&, AtomicFile& file) {
+  file.discard();
+  return make_error(file.path().string() +
                     ": built without stb_image_write (Debian: libstb-dev), no PNG written");
 }
 

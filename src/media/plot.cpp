@@ -180,6 +180,12 @@ bool Canvas::write_png(const std::filesystem::path& path, std::string& error) co
   return bool(written);
 }
 
+Result<void> Canvas::write_png(AtomicFile& file) const {
+  Image image(width_, height_);
+  std::copy(rgb_.begin(), rgb_.end(), image.rgb.begin());
+  return media::write_png(image, file);
+}
+
 bool png_supported() {
 #ifdef MARIONETTE_HAVE_STB
   return true;

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <vector>
 
+#include "marionette/formats/file_io.hpp"
 #include "marionette/numerics/result.hpp"
 
 namespace marionette::media {
@@ -24,8 +25,12 @@ struct Image {
   }
 };
 
-// Writes a PNG atomically (a failed write leaves an existing file intact); errors name the path.
+// Writes a PNG atomically (file_io.hpp's AtomicFile: a failed write leaves an existing file
+// intact); errors name the path.
 Result<void> write_png(const Image& image, const std::filesystem::path& path);
+// Writes a PNG into `file` and commits it (the caller created it, e.g. before a long run, so that
+// a path that cannot be written is found first).
+Result<void> write_png(const Image& image, AtomicFile& file);
 // Reads a PNG as RGB, or "PATH: not a readable PNG (reason)".
 Result<Image> read_png(const std::filesystem::path& path);
 

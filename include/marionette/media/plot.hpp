@@ -11,6 +11,9 @@
 #include <string_view>
 #include <vector>
 
+#include "marionette/formats/file_io.hpp"
+#include "marionette/numerics/result.hpp"
+
 namespace marionette::media::plot {
 
 struct Color {
@@ -41,6 +44,8 @@ class Canvas {
   // Writes the canvas as a PNG; false with a message naming the file if it cannot. Also false
   // ("built without stb_image_write") when the build found no stb.
   bool write_png(const std::filesystem::path& path, std::string& error) const;
+  // Writes the canvas as a PNG into `file` and commits it (image.hpp's write_png).
+  Result<void> write_png(AtomicFile& file) const;
 
  private:
   int width_, height_;
