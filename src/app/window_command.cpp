@@ -44,6 +44,8 @@ const Viewport kDefaultSize{800, 600};
 // display (as under Xvfb), frames per second (--max-fps changes it; 0 draws as fast as it can).
 constexpr double kMaxFramesPerSecond = 60.0;
 constexpr double kMaxFpsLimit = 1000.0;
+// The most --frames a run may be given (over 4 hours at 60 frames per second).
+constexpr int kMaxFrameLimit = 1000000;
 
 // Where autosaves go: $XDG_STATE_HOME/marionette, else ~/.local/state/marionette, else none.
 std::filesystem::path default_autosave_dir() {
@@ -54,8 +56,9 @@ std::filesystem::path default_autosave_dir() {
   return {};
 }
 
-// The --state-out file: the session's state, the frame times and the renderer, as JSON.
-void write_state(const std::string& path, const PosingSession& session,
+// The --state-out file: the session's state, the frame times and the renderer, as JSON; false
+// (after one line on err) when it cannot be written.
+bool write_state(const std::string& path, const PosingSession& session,
                  const app::FrameStats& stats, const std::string& renderer, int samples,
                  std::ostream& err) {
   JsonWriter j;
@@ -71,8 +74,10 @@ void write_state(const std::string& path, const PosingSession& session,
   j.key("renderer").value(renderer).key("samples").value(samples);
   j.key("gl_errors").value(render::gl_error_count());
   j.end_object();
-  Result<void> written = write_file_atomic(path, j.str() + "\n");
+  Result<std::string> text = j.text();
+  Result<void> written = text ? write_file_atomic(path, *text + "\n") : make_error(text.error());
   if (!written) err << "marionette: " << written.error() << '\n';
+  return written.ok();
 }
 
 int run(const ParsedArgs& args, std::ostream&, std::ostream& err) {
@@ -98,7 +103,7 @@ int run(const ParsedArgs& args, std::ostream&, std::ostream& err) {
     const auto v = parse_number(*step);
     if (!v || !(*v >= PosingSession::kMinKeyStep && *v <= PosingSession::kMaxKeyStep)) {
       err << "marionette: --key-step: expected seconds in [" << PosingSession::kMinKeyStep << ", "
-          << PosingSession::kMaxKeyStep << "], got " << quoted(*step) << '\n';
+          << PosingSession::kMaxKeyStep << "], got " << marionette::quoted(*step) << '\n';
       return kExitBadInput;
     }
     session.set_key_step(*v);
@@ -106,9 +111,9 @@ int run(const ParsedArgs& args, std::ostream&, std::ostream& err) {
   double autosave_seconds = PosingSession::kDefaultAutosaveSeconds;
   if (const auto every = args.get("autosave-seconds")) {
     const auto v = parse_number(*every);
-    if (!v || !(*v > 0.0)) {
-      err << "marionette: --autosave-seconds: expected a positive number, got " << quoted(*every)
-          << '\n';
+    if (!v || !(*v > 0.0) || !within_file_range(*v)) {
+      err << "marionette: --autosave-seconds: expected a positive number " << kFileNumberRange
+          << ", got " << marionette::quoted(*every) << '\n';
       return kExitBadInput;
     }
     autosave_seconds = *v;
@@ -124,8 +129,9 @@ int run(const ParsedArgs& args, std::ostream&, std::ostream& err) {
   int frame_limit = 0;  // 0: until the user quits
   if (const auto n = args.get("frames")) {
     const auto v = parse_count(*n);
-    if (!v || *v == 0) {
-      err << "marionette: --frames: expected a positive whole number, got '" << *n << "'\n";
+    if (!v || *v == 0 || *v > kMaxFrameLimit) {
+      err << "marionette: --frames: expected a whole number from 1 to " << kMaxFrameLimit
+          << ", got " << marionette::quoted(*n) << '\n';
       return kExitBadInput;
     }
     frame_limit = *v;
@@ -135,11 +141,21 @@ int run(const ParsedArgs& args, std::ostream&, std::ostream& err) {
     const auto v = parse_number(*fps);
     if (!v || !(*v >= 0.0 && *v <= kMaxFpsLimit)) {
       err << "marionette: --max-fps: expected frames per second in [0, " << kMaxFpsLimit
-          << "] (0: no limit), got " << quoted(*fps) << '\n';
+          << "] (0: no limit), got " << marionette::quoted(*fps) << '\n';
       return kExitBadInput;
     }
     max_fps = *v;
   }
+
+  // the files written on exit can be written: found now, not after the session
+  for (const char* option : {"state-out", "screenshot-out"})
+    if (const auto path = args.get(option)) {
+      Result<AtomicFile> probe = AtomicFile::create(*path);
+      if (!probe) {
+        err << "marionette: --" << option << ": " << probe.error() << '\n';
+        return kExitFailure;
+      }
+    }
 
   Result<std::unique_ptr<app::GlfwWindow>> opened =
       app::GlfwWindow::open(session.viewport(), app::window_title(session));
@@ -231,9 +247,10 @@ int run(const ParsedArgs& args, std::ostream&, std::ostream& err) {
   recorder.finish(session);
   recorder.wait(session);
   if (session.clip_modified()) session.flush_autosave();
-  if (const auto path = args.get("state-out"))
-    write_state(*path, session, stats, window->renderer_name(), renderer->samples(), err);
   int status = kExitOk;
+  if (const auto path = args.get("state-out"))
+    if (!write_state(*path, session, stats, window->renderer_name(), renderer->samples(), err))
+      status = kExitFailure;
   if (screenshot && last_frame) {
     Result<void> written = media::write_png(*last_frame, *screenshot);
     if (!written) {
@@ -256,7 +273,9 @@ Command window_command() {
       {"state-out", "FILE",
        "on exit, write the state as JSON (mode, model, q, pins, camera, frame times)"});
   options.push_back({"screenshot-out", "FILE", "on exit, write the last frame shown as PNG"});
-  options.push_back({"frames", "N", "quit by itself after N frames (for tests and timing)"});
+  options.push_back({"frames", "N",
+                     "quit by itself after N frames (for tests and timing; at most " +
+                         std::to_string(kMaxFrameLimit) + ")"});
   options.push_back({"max-fps", "N",
                      "draw at most N frames per second (default 60; 0: as fast as it can, to "
                      "see what the machine can do)"});

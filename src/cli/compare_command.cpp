@@ -23,12 +23,13 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <ostream>
 #include <random>
+#include <sstream>
 
 #include "marionette/commandline/cli_values.hpp"
 #include "marionette/commandline/command.hpp"
+#include "marionette/formats/file_io.hpp"
 #include "marionette/formats/text.hpp"
 #include "marionette/kinematics/solvers.hpp"
 #include "marionette/media/plot.hpp"
@@ -41,6 +42,13 @@ constexpr double kGoalFraction = 0.25;        // reachable goals: random poses w
 constexpr double kBentStart = 0.1;            // radians on every DOF: a non-singular start
 constexpr double kConvergedTolerance = 1e-6;  // metres
 constexpr int kMaxConvergeSteps = 3000;
+// Upper bounds of the counts a user gives (per solver and model; the defaults take seconds).
+constexpr int kMaxSteps = 100000;  // --warmup, --steps, --hold: 28 minutes of frames at 60 Hz
+constexpr int kMaxTrials = 1000;
+constexpr std::size_t kMaxDeltas = 100;  // --deltas factors
+// The most DOF a compared model may have: every solver runs on it, the dense ones (pinv, sdls)
+// and the DOF^2 sweeps (ccd, fabrik) too, a few thousand steps each.
+constexpr int kMaxDof = 1000;
 
 int bad(std::ostream& err, const std::string& message) {
   err << "marionette compare: " << message << '\n';
@@ -149,13 +157,9 @@ void run_convergence(const Model& m, std::string_view name, double damping, bool
   }
 }
 
-bool write_csv(const std::filesystem::path& path, const std::vector<Row>& rows,
-               std::string& error) {
-  std::ofstream f(path);
-  if (!f) {
-    error = path.string() + ": cannot write";
-    return false;
-  }
+// The table as CSV text, one row per run.
+std::string csv_text(const std::vector<Row>& rows) {
+  std::ostringstream f;
   f << "model,dof,pins,solver,run,dls_guard,damping,track_mean_error_m,track_max_error_m,jitter_"
        "rad,"
        "hold_error_m,converged,trials,median_steps,time_per_step_us,note\n";
@@ -167,11 +171,7 @@ bool write_csv(const std::filesystem::path& path, const std::vector<Row>& rows,
       << (r.trials ? std::to_string(r.trials) : "") << ',' << csv_number(r.median_steps) << ','
       << csv_number(r.time_us) << ",\"" << r.note << "\"\n";
   }
-  if (!f) {
-    error = path.string() + ": cannot write";
-    return false;
-  }
-  return true;
+  return f.str();
 }
 
 const plot::Color kSeriesColors[] = {{31, 119, 180}, {255, 127, 14},  {44, 160, 44},
@@ -185,9 +185,9 @@ struct Key {
   std::string solver, guard, label;
 };
 
-bool write_png(const std::filesystem::path& path, const std::vector<Row>& rows,
-               const std::vector<std::string>& models, const std::vector<std::string>& solvers,
-               const Protocol& p, std::string& error) {
+Result<void> write_png(AtomicFile& file, const std::vector<Row>& rows,
+                       const std::vector<std::string>& models,
+                       const std::vector<std::string>& solvers, const Protocol& p) {
   constexpr int kWidth = 1800, kHeight = 1060, kCols = 4, kTop = 76;
   plot::Canvas canvas(kWidth, kHeight, {255, 255, 255});
   canvas.text(12, 10,
@@ -290,7 +290,7 @@ bool write_png(const std::filesystem::path& path, const std::vector<Row>& rows,
   plot::line_chart(
       canvas, panel(7),
       {shown + ": largest pin error while tracking", "metres", true, false, "step", 0.0}, series);
-  return canvas.write_png(path, error);
+  return canvas.write_png(file);
 }
 
 int run(const ParsedArgs& args, std::ostream& out, std::ostream& err) {
@@ -300,25 +300,30 @@ int run(const ParsedArgs& args, std::ostream& out, std::ostream& err) {
     const char* name;
     int* value;
     bool zero_ok;
-  } counts[] = {{"warmup", &p.warmup, true},
-                {"steps", &p.steps, false},
-                {"hold", &p.hold, false},
-                {"trials", &p.trials, true}};
+    int most;
+  } counts[] = {{"warmup", &p.warmup, true, kMaxSteps},
+                {"steps", &p.steps, false, kMaxSteps},
+                {"hold", &p.hold, false, kMaxSteps},
+                {"trials", &p.trials, true, kMaxTrials}};
   for (const auto& c : counts)
     if (const auto text = args.get(c.name)) {
       const auto v = parse_count(*text);
-      if (!v || (*v == 0 && !c.zero_ok))
-        return bad(err, std::string("--") + c.name + ": expected a " +
-                            (c.zero_ok ? "whole number" : "positive whole number") + ", got " +
+      if (!v || (*v == 0 && !c.zero_ok) || *v > c.most)
+        return bad(err, std::string("--") + c.name + ": expected a whole number from " +
+                            (c.zero_ok ? "0" : "1") + " to " + std::to_string(c.most) + ", got " +
                             marionette::quoted(*text));
       *c.value = *v;
     }
   std::vector<double> factors = {1e-6, 1e-5, 1e-4, 1e-3, 1e-2, 1e-1};
   if (const auto d = args.get("deltas")) {
-    const auto v = parse_number_list(*d);
-    if (!v || v->empty())
+    Result<std::vector<double>> v = parse_number_list_arg(*d, "--deltas", "a positive number");
+    if (!v) return bad(err, v.error());
+    if (v->empty())
       return bad(err, "--deltas: expected comma-separated positive numbers, got " +
                           marionette::quoted(*d));
+    if (v->size() > kMaxDeltas)
+      return bad(err, "--deltas: at most " + std::to_string(kMaxDeltas) + " factors, got " +
+                          std::to_string(v->size()));
     for (double f : *v)
       if (!(f > 0.0)) return bad(err, "--deltas: every factor must be positive");
     factors = *v;
@@ -355,13 +360,28 @@ int run(const ParsedArgs& args, std::ostream& out, std::ostream& err) {
   for (const std::string& a : model_args) {
     Result<Model> m = load_model_arg(a);
     if (!m) return bad(err, m.error());
+    if (m->skeleton.dof_count() > kMaxDof)
+      return bad(err, a + ": " + std::to_string(m->skeleton.dof_count()) +
+                          " DOF; compare takes models of at most " + std::to_string(kMaxDof));
     model_names.push_back(std::filesystem::path(a).stem().string());
     models.push_back(std::move(m).value());
   }
+  // the outputs can be written, found before the runs (a failure to write exits with 1)
   const std::filesystem::path dir = args.get("out-dir").value_or("media");
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
-  if (ec) return bad(err, "--out-dir: " + dir.string() + ": " + ec.message());
+  if (ec || !std::filesystem::is_directory(dir, ec)) {
+    err << "marionette compare: --out-dir: " << dir.string() << ": "
+        << (ec ? ec.message() : "not a directory") << '\n';
+    return kExitFailure;
+  }
+  const std::filesystem::path csv = dir / "compare.csv", png = dir / "compare.png";
+  Result<AtomicFile> csv_file = AtomicFile::create(csv);
+  Result<AtomicFile> png_file = csv_file ? AtomicFile::create(png) : make_error("");
+  if (!csv_file || !png_file) {
+    err << "marionette compare: " << (csv_file ? png_file.error() : csv_file.error()) << '\n';
+    return kExitFailure;
+  }
 
   // the runs
   const auto start = Clock::now();
@@ -405,18 +425,19 @@ int run(const ParsedArgs& args, std::ostream& out, std::ostream& err) {
   const double seconds = std::chrono::duration<double>(Clock::now() - start).count();
 
   // outputs
-  std::string error;
-  const std::filesystem::path csv = dir / "compare.csv";
-  if (!write_csv(csv, rows, error)) {
-    err << "marionette compare: " << error << '\n';
+  Result<void> written = csv_file->write(csv_text(rows));
+  if (written) written = csv_file->commit();
+  if (!written) {
+    err << "marionette compare: " << written.error() << '\n';
     return kExitFailure;
   }
   out << "wrote " << csv.string() << '\n';
-  const std::filesystem::path png = dir / "compare.png";
-  if (write_png(png, rows, model_names, solvers, p, error))
-    out << "wrote " << png.string() << '\n';
-  else
-    err << "marionette compare: " << error << '\n';
+  written = write_png(*png_file, rows, model_names, solvers, p);
+  if (!written) {
+    err << "marionette compare: " << written.error() << '\n';
+    return kExitFailure;
+  }
+  out << "wrote " << png.string() << '\n';
 
   // the summary table
   char line[200];
@@ -462,14 +483,25 @@ Command compare_command() {
       "converge to 1e-6 m, median steps). DLS is also swept over delta = f L^2 for each f of\n"
       "--deltas (L the model's size). Writes DIR/compare.csv and DIR/compare.png.",
       {{"models", "a,b,...",
-        "models to compare: bundled names or files (default: every .model and .urdf in models/)"},
+        "models to compare: bundled names or files (default: every .model and .urdf in models/; "
+        "each of at most " +
+            std::to_string(kMaxDof) + " DOF)"},
        {"solvers", "a,b,...", "solvers to compare (default: all)"},
        {"out-dir", "DIR", "where compare.csv and compare.png go (default: media)"},
-       {"warmup", "N", "unscored steps before the scored run (default 300)"},
-       {"steps", "N", "scored tracking steps (default 1200)"},
-       {"hold", "N", "steps to settle, then steps measured, at unreachable targets (default 300)"},
-       {"trials", "N", "reachable goals per solver for steps-to-converge (default 10)"},
-       {"deltas", "f1,f2,...", "DLS sweep: delta = f L^2 (default 1e-6,1e-5,...,1e-1)"}},
+       {"warmup", "N",
+        "unscored steps before the scored run (default 300, at most " + std::to_string(kMaxSteps) +
+            ")"},
+       {"steps", "N",
+        "scored tracking steps (default 1200, at most " + std::to_string(kMaxSteps) + ")"},
+       {"hold", "N",
+        "steps to settle, then steps measured, at unreachable targets (default 300, at most " +
+            std::to_string(kMaxSteps) + ")"},
+       {"trials", "N",
+        "reachable goals per solver for steps-to-converge (default 10, at most " +
+            std::to_string(kMaxTrials) + ")"},
+       {"deltas", "f1,f2,...",
+        "DLS sweep: delta = f L^2 (default 1e-6,1e-5,...,1e-1; at most " +
+            std::to_string(kMaxDeltas) + " factors)"}},
       run};
 }
 

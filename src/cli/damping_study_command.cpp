@@ -27,11 +27,12 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <ostream>
+#include <sstream>
 
 #include "marionette/commandline/cli_values.hpp"
 #include "marionette/commandline/command.hpp"
+#include "marionette/formats/file_io.hpp"
 #include "marionette/formats/model_list.hpp"
 #include "marionette/formats/text.hpp"
 #include "marionette/kinematics/dls.hpp"
@@ -57,6 +58,13 @@ constexpr double kCalmStep = 0.1;       // radians (metres)
 constexpr int kDefaultDeltaCount = 28;  // 1e-8 .. 10: three per decade
 constexpr int kDefaultFrames = 600;     // 10 s of dragging per path
 constexpr int kDefaultHold = 180;       // 3 s with the target still
+// Upper bounds of the counts a user gives (each run is frames x steps per frame DLS steps, per
+// delta, path, guard setting and model: these keep one model's sweep within hours, not years).
+constexpr int kMaxDeltaCount = 1000;
+constexpr int kMaxFrames = 100000;  // --frames and --hold: 28 minutes of dragging at 60 Hz
+constexpr int kMaxStepsPerFrame = PosingSession::kMaxIkSteps;
+// The most DOF a studied model may have (some 10^5 DLS steps per model and delta).
+constexpr int kMaxDof = 1000;
 
 enum class PathKind { kReachable, kUnreachable, kSingular };
 constexpr PathKind kPaths[] = {PathKind::kReachable, PathKind::kUnreachable, PathKind::kSingular};
@@ -229,9 +237,9 @@ double pick(const std::vector<Row>& rows, const std::string& model) {
   return chosen;
 }
 
-bool write_csv(const std::filesystem::path& path, const std::vector<Row>& rows,
-               std::string& error) {
-  std::ofstream f(path);
+// The table as CSV text, one row per run.
+std::string csv_text(const std::vector<Row>& rows) {
+  std::ostringstream f;
   f << "model,dof,pins,length_m,path,guard,delta,delta_over_L2,drag_mean_error_m,drag_max_error_m,"
        "end_error_m,settle_steps,jitter_rad,still_motion_rad,max_joint_step_rad\n";
   for (const Row& r : rows)
@@ -241,15 +249,11 @@ bool write_csv(const std::filesystem::path& path, const std::vector<Row>& rows,
       << csv_number(r.err_max) << ',' << csv_number(r.err_end) << ',' << csv_number(r.settle_steps)
       << ',' << csv_number(r.jitter) << ',' << csv_number(r.still_motion) << ','
       << csv_number(r.max_step) << '\n';
-  if (!f) {
-    error = path.string() + ": cannot write";
-    return false;
-  }
-  return true;
+  return f.str();
 }
 
-bool write_png(const std::filesystem::path& path, const std::vector<Row>& rows,
-               const std::vector<std::string>& models, const Protocol& p, std::string& error) {
+Result<void> write_png(AtomicFile& file, const std::vector<Row>& rows,
+                       const std::vector<std::string>& models, const Protocol& p) {
   struct Metric {
     double Row::*field;
     const char* title;
@@ -317,7 +321,7 @@ bool write_png(const std::filesystem::path& path, const std::vector<Row>& rows,
                        series);
     }
   }
-  return canvas.write_png(path, error);
+  return canvas.write_png(file);
 }
 
 // "LO:HI:N": N log-spaced values from LO to HI (N = 1: LO alone).
@@ -332,6 +336,13 @@ Result<std::vector<double>> parse_deltas(const std::string& text) {
   const auto hi = parse_number_list(text.substr(a + 1, b - a - 1));
   const auto n = parse_count(text.substr(b + 1));
   if (!lo || !hi || !n || lo->size() != 1 || hi->size() != 1 || *n == 0) return fail();
+  if (*n > kMaxDeltaCount)
+    return make_error("--deltas: at most " + std::to_string(kMaxDeltaCount) + " deltas, got " +
+                      std::to_string(*n));
+  for (const std::string_view part :
+       {std::string_view(text).substr(0, a), std::string_view(text).substr(a + 1, b - a - 1)})
+    if (Result<double> v = parse_number_arg(part, "--deltas", "a positive delta"); !v)
+      return make_error(v.error());
   const double l = (*lo)[0], h = (*hi)[0];
   if (!(l > 0.0) || !(h >= l) || !std::isfinite(h)) return fail();
   std::vector<double> out;
@@ -346,13 +357,16 @@ int run(const ParsedArgs& args, std::ostream& out, std::ostream& err) {
   const struct {
     const char* name;
     int* value;
-  } counts[] = {{"frames", &p.frames}, {"hold", &p.hold}, {"steps-per-frame", &p.steps_per_frame}};
+    int most;
+  } counts[] = {{"frames", &p.frames, kMaxFrames},
+                {"hold", &p.hold, kMaxFrames},
+                {"steps-per-frame", &p.steps_per_frame, kMaxStepsPerFrame}};
   for (const auto& c : counts)
     if (const auto text = args.get(c.name)) {
       const auto v = parse_count(*text);
-      if (!v || *v == 0)
-        return bad(err, std::string("--") + c.name + ": expected a positive whole number, got " +
-                            marionette::quoted(*text));
+      if (!v || *v == 0 || *v > c.most)
+        return bad(err, std::string("--") + c.name + ": expected a whole number from 1 to " +
+                            std::to_string(c.most) + ", got " + marionette::quoted(*text));
       *c.value = *v;
     }
   if (p.frames < 3) return bad(err, "--frames: at least 3 frames are needed to measure jitter");
@@ -383,16 +397,29 @@ int run(const ParsedArgs& args, std::ostream& out, std::ostream& err) {
   for (const std::string& a : model_args) {
     Result<Model> m = load_model_arg(a);
     if (!m) return bad(err, m.error());
+    if (m->skeleton.dof_count() > kMaxDof)
+      return bad(err, a + ": " + std::to_string(m->skeleton.dof_count()) +
+                          " DOF; damping-study takes models of at most " + std::to_string(kMaxDof));
     if (end_effectors(m->skeleton).empty()) return bad(err, a + ": no end effector to pin");
     names.push_back(std::filesystem::path(a).stem().string());
     models.push_back(std::move(m).value());
   }
   const std::filesystem::path csv = args.get("out-csv").value_or("media/damping.csv");
   const std::filesystem::path png = args.get("out-png").value_or("media/damping.png");
+  // the outputs can be written, found before the runs (a failure to write exits with 1)
   for (const auto& file : {csv, png}) {
     std::error_code ec;
     if (file.has_parent_path()) std::filesystem::create_directories(file.parent_path(), ec);
-    if (ec) return bad(err, file.string() + ": " + ec.message());
+    if (ec) {
+      err << "marionette damping-study: " << file.string() << ": " << ec.message() << '\n';
+      return kExitFailure;
+    }
+  }
+  Result<AtomicFile> csv_file = AtomicFile::create(csv);
+  Result<AtomicFile> png_file = csv_file ? AtomicFile::create(png) : make_error("");
+  if (!csv_file || !png_file) {
+    err << "marionette damping-study: " << (csv_file ? png_file.error() : csv_file.error()) << '\n';
+    return kExitFailure;
   }
 
   // the runs
@@ -421,16 +448,19 @@ int run(const ParsedArgs& args, std::ostream& out, std::ostream& err) {
   const double seconds = std::chrono::duration<double>(Clock::now() - start).count();
 
   // outputs
-  std::string error;
-  if (!write_csv(csv, rows, error)) {
-    err << "marionette damping-study: " << error << '\n';
+  Result<void> written = csv_file->write(csv_text(rows));
+  if (written) written = csv_file->commit();
+  if (!written) {
+    err << "marionette damping-study: " << written.error() << '\n';
     return kExitFailure;
   }
   out << "wrote " << csv.string() << '\n';
-  if (write_png(png, rows, names, p, error))
-    out << "wrote " << png.string() << '\n';
-  else
-    err << "marionette damping-study: " << error << '\n';
+  written = write_png(*png_file, rows, names, p);
+  if (!written) {
+    err << "marionette damping-study: " << written.error() << '\n';
+    return kExitFailure;
+  }
+  out << "wrote " << png.string() << '\n';
 
   // the summary: per model, the recommended delta and the numbers behind it
   const auto find = [&](const std::string& model, PathKind path, bool guard, double delta) {
@@ -502,18 +532,23 @@ Command damping_study_command() {
       "target stops, jitter (mean |q_f - 2 q_f-1 + q_f-2|), motion while the target is still and\n"
       "the largest joint step; reports delta also as delta / L^2 (L the model's size), picks a\n"
       "delta per model, and writes the CSV and the PNG (one panel per metric and path).",
-      {{"models", "a,b,...", "bundled names or files (default: models/bundled.list)"},
+      {{"models", "a,b,...",
+        "bundled names or files (default: models/bundled.list; each of at most " +
+            std::to_string(kMaxDof) + " DOF)"},
        {"deltas", "LO:HI:N",
-        "N log-spaced deltas, m^2 (default 1e-8:10:" + std::to_string(kDefaultDeltaCount) + ")"},
+        "N log-spaced deltas, m^2 (default 1e-8:10:" + std::to_string(kDefaultDeltaCount) +
+            "; N at most " + std::to_string(kMaxDeltaCount) + ")"},
        {"out-csv", "FILE", "the table (default media/damping.csv)"},
        {"out-png", "FILE", "the plots (default media/damping.png)"},
-       {"frames", "N", "drag frames per path (default " + std::to_string(kDefaultFrames) + ")"},
+       {"frames", "N",
+        "drag frames per path (default " + std::to_string(kDefaultFrames) + ", at most " +
+            std::to_string(kMaxFrames) + ")"},
        {"hold", "N",
         "frames with the target still after the drag (default " + std::to_string(kDefaultHold) +
-            ")"},
+            ", at most " + std::to_string(kMaxFrames) + ")"},
        {"steps-per-frame", "N",
         "DLS steps per frame (default " + std::to_string(PosingSession::kDefaultIkSteps) +
-            ", the window's)"},
+            ", the window's; at most " + std::to_string(kMaxStepsPerFrame) + ")"},
        {"guard", "on|off|both",
         "runs with the DLS error-decrease guard (the window's), without, or both (default)"}},
       run};

@@ -45,8 +45,9 @@ int run(const ParsedArgs& args, std::ostream& out, std::ostream& err) {
   if (!units) return bad(err, units.error());
   options.units_per_metre = *units;
   if (const auto fps = args.get("fps")) {
-    const auto v = parse_number(*fps);
-    if (!v || !(*v > 0.0))
+    Result<double> v = parse_number_arg(*fps, "--fps", "a positive number of frames per second");
+    if (!v) return bad(err, v.error());
+    if (!(*v > 0.0))
       return bad(err, "--fps: expected a positive number of frames per second, got " +
                           marionette::quoted(*fps));
     options.fps = *v;
@@ -56,7 +57,11 @@ int run(const ParsedArgs& args, std::ostream& out, std::ostream& err) {
   if (!text) return bad(err, text.error());
   const std::string path = *args.get("out");
   const Result<void> written = write_file_atomic(path, *text);
-  if (!written) return bad(err, written.error());
+  if (!written) {
+    // a failure to write, not bad input
+    err << "marionette export-bvh: " << written.error() << '\n';
+    return kExitFailure;
+  }
   out << "wrote " << path << ": " << s.joint_count() << " joints, "
       << header_value(*text, "Frames: ") << " frames of " << header_value(*text, "Frame Time: ")
       << " s\n";

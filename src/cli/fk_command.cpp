@@ -11,7 +11,8 @@
 namespace marionette::cli {
 namespace {
 
-void write_json(const Skeleton& s, const Pose& pose, std::ostream& out) {
+// The JSON document, or the writer's error (a non-finite number: a bug, see json_writer.hpp).
+Result<std::string> fk_json(const Skeleton& s, const Pose& pose) {
   JsonWriter j;
   j.begin_object().key("dof").value(s.dof_count()).key("joints").begin_array();
   for (int i = 0; i < s.joint_count(); ++i) {
@@ -43,7 +44,7 @@ void write_json(const Skeleton& s, const Pose& pose, std::ostream& out) {
   const Vec3 c = center_of_mass(s, pose);
   const double com[3] = {c.x, c.y, c.z};
   j.end_array().key("com").numbers(com).end_object();
-  out << j.str() << '\n';
+  return j.text();
 }
 
 void write_table(const Skeleton& s, const Pose& pose, std::ostream& out) {
@@ -84,10 +85,16 @@ int run(const ParsedArgs& args, std::ostream& out, std::ostream& err) {
     pose.q = std::move(values).value();
     forward_kinematics(s, pose);
   }
-  if (args.has("json"))
-    write_json(s, pose, out);
-  else
+  if (args.has("json")) {
+    Result<std::string> text = fk_json(s, pose);
+    if (!text) {
+      err << "marionette fk: " << text.error() << '\n';
+      return kExitFailure;
+    }
+    out << *text << '\n';
+  } else {
     write_table(s, pose, out);
+  }
   return kExitOk;
 }
 

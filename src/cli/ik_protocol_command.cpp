@@ -30,6 +30,8 @@ constexpr double kPinSpread = 0.1;
 constexpr double kDefaultTolerance = 1e-5;
 constexpr double kDefaultBudgetMs = 5.0;
 constexpr int kDefaultSamples = 10000;
+// The most --samples a user may ask for (at the 5 ms budget, under 2 hours).
+constexpr int kMaxSamples = 1000000;
 
 int bad(std::ostream& err, const std::string& message) {
   err << "marionette ik-protocol: " << message << '\n';
@@ -52,20 +54,23 @@ int run(const ParsedArgs& args, std::ostream& out, std::ostream& err) {
   int samples = kDefaultSamples;
   if (const auto v = args.get("samples")) {
     const auto n = parse_count(*v);
-    if (!n || *n == 0)
-      return bad(err, "--samples: expected a positive whole number, got " + marionette::quoted(*v));
+    if (!n || *n == 0 || *n > kMaxSamples)
+      return bad(err, "--samples: expected a whole number from 1 to " +
+                          std::to_string(kMaxSamples) + ", got " + marionette::quoted(*v));
     samples = *n;
   }
   double budget_ms = kDefaultBudgetMs, tolerance = kDefaultTolerance;
   if (const auto v = args.get("budget-ms")) {
-    const auto b = parse_number(*v);
-    if (!b || !(*b > 0.0))
+    Result<double> b = parse_number_arg(*v, "--budget-ms", "a positive number");
+    if (!b) return bad(err, b.error());
+    if (!(*b > 0.0))
       return bad(err, "--budget-ms: expected a positive number, got " + marionette::quoted(*v));
     budget_ms = *b;
   }
   if (const auto v = args.get("tol")) {
-    const auto t = parse_number(*v);
-    if (!t || !(*t > 0.0))
+    Result<double> t = parse_number_arg(*v, "--tol", "a positive number");
+    if (!t) return bad(err, t.error());
+    if (!(*t > 0.0))
       return bad(err, "--tol: expected a positive number, got " + marionette::quoted(*v));
     tolerance = *t;
   }
@@ -144,7 +149,12 @@ int run(const ParsedArgs& args, std::ostream& out, std::ostream& err) {
     j.key("mean_us").value(mean_us).key("median_us").value(percentile(times_us, 0.5));
     j.key("p95_us").value(percentile(times_us, 0.95)).key("mean_attempts").value(mean_attempts);
     j.key("tolerance_m").value(tolerance).key("budget_ms").value(budget_ms).end_object();
-    out << j.str() << '\n';
+    Result<std::string> text = j.text();
+    if (!text) {
+      err << "marionette ik-protocol: " << text.error() << '\n';
+      return kExitFailure;
+    }
+    out << *text << '\n';
   } else {
     char line[256];
     std::snprintf(line, sizeof line,
@@ -172,7 +182,8 @@ Command ik_protocol_command() {
       "random restarts within the time budget. Prints the share solved within the tolerance\n"
       "and the solve times (TRAC-IK, Beeson and Ames 2015: 10000 samples, 1e-5 m, 5 ms).",
       {{"model", "FILE", "a robot arm (.urdf or .model)", false, true},
-       {"samples", "N", "random configurations (default 10000)"},
+       {"samples", "N",
+        "random configurations (default 10000, at most " + std::to_string(kMaxSamples) + ")"},
        {"budget-ms", "MS", "time budget per solve (default 5)"},
        {"tol", "T", "tolerance per pin in metres (default 1e-5)"},
        {"seed", "S", "random seed (default 1)"},

@@ -13,6 +13,12 @@
 namespace marionette::cli {
 namespace {
 
+// The most --iterations a user may ask for (a solve of 1000 steps is the default).
+constexpr int kMaxIterations = 1000000;
+// The most DOF ccd and fabrik take: their sweeps cost DOF^2 per iteration (2000 DOF: about 0.1 s
+// per iteration; a 100000-joint chain would take minutes for two).
+constexpr int kMaxSweepDof = 2000;
+
 int bad(std::ostream& err, const std::string& message) {
   err << "marionette solve: " << message << '\n';
   return kExitBadInput;
@@ -22,11 +28,11 @@ int bad(std::ostream& err, const std::string& message) {
 Result<double> positive_option(const ParsedArgs& args, const char* name, double fallback) {
   const auto text = args.get(name);
   if (!text) return fallback;
-  const auto v = parse_number(*text);
-  if (!v || !(*v > 0.0))
-    return make_error(std::string("--") + name + ": expected a positive number, got " +
-                      marionette::quoted(*text));
-  return *v;
+  const std::string option = std::string("--") + name;
+  Result<double> v = parse_number_arg(*text, option, "a positive number");
+  if (v && !(*v > 0.0))
+    return make_error(option + ": expected a positive number, got " + marionette::quoted(*text));
+  return v;
 }
 
 int run(const ParsedArgs& args, std::ostream& out, std::ostream& err) {
@@ -77,17 +83,18 @@ int run(const ParsedArgs& args, std::ostream& out, std::ostream& err) {
     settings.rest_pull = *v;
   }
   if (const auto b = args.get("budget-ms")) {
-    const auto v = parse_number(*b);
-    if (!v || *v < 0.0)
-      return bad(err, "--budget-ms: expected milliseconds >= 0, got " + marionette::quoted(*b));
+    Result<double> v = parse_number_arg(*b, "--budget-ms", "milliseconds >= 0");
+    if (v && *v < 0.0)
+      v = make_error("--budget-ms: expected milliseconds >= 0, got " + marionette::quoted(*b));
+    if (!v) return bad(err, v.error());
     settings.budget_ms = *v;
     settings.restarts = *v > 0.0;
   }
   if (const auto it = args.get("iterations")) {
     const auto v = parse_count(*it);
-    if (!v || *v == 0)
-      return bad(err,
-                 "--iterations: expected a positive whole number, got " + marionette::quoted(*it));
+    if (!v || *v == 0 || *v > kMaxIterations)
+      return bad(err, "--iterations: expected a whole number from 1 to " +
+                          std::to_string(kMaxIterations) + ", got " + marionette::quoted(*it));
     settings.max_iterations = *v;
   }
   if (const auto w = args.get("weights")) {
@@ -110,6 +117,10 @@ int run(const ParsedArgs& args, std::ostream& out, std::ostream& err) {
   const std::string solver_name = args.get("solver").value_or("dls");
   Result<std::unique_ptr<Solver>> other = make_solver(solver_name, s);
   if (!other) return bad(err, "--solver: " + other.error());
+  if ((solver_name == "ccd" || solver_name == "fabrik") && s.dof_count() > kMaxSweepDof)
+    return bad(err, "--solver " + solver_name + ": at most " + std::to_string(kMaxSweepDof) +
+                        " DOF (its sweeps cost DOF^2 per iteration), the model has " +
+                        std::to_string(s.dof_count()));
   if (solver_name != "dls") {
     if (args.has("rest-pull") || args.has("budget-ms"))
       return bad(err, "--solver " + solver_name + ": --rest-pull and --budget-ms are dls options");
@@ -150,7 +161,12 @@ int run(const ParsedArgs& args, std::ostream& out, std::ostream& err) {
       j.key("com").numbers(com);
     }
     j.end_object();
-    out << j.str() << '\n';
+    Result<std::string> text = j.text();
+    if (!text) {
+      err << "marionette solve: " << text.error() << '\n';
+      return kExitFailure;
+    }
+    out << *text << '\n';
   } else {
     char line[160];
     std::snprintf(line, sizeof line,
@@ -184,11 +200,13 @@ Command solve_command() {
        {"budget-ms", "MS", "time for random restarts when the solve stalls (default 5; 0 = none)"},
        {"solver", "NAME",
         "IK method: dls (default), transpose, pinv, sdls, ccd or fabrik (see 'marionette "
-        "compare')"},
+        "compare'); ccd and fabrik take at most " +
+            std::to_string(kMaxSweepDof) + " DOF"},
        {"damping", "D", "damping delta (default: the model's recommendation)"},
        {"weights", "w1,w2,...", "joint weights, one per DOF (heavier moves less; default 1)"},
        {"q0", "a,b,...", "starting joint values, one per DOF (default: rest pose)"},
-       {"iterations", "N", "iteration cap (default 1000)"},
+       {"iterations", "N",
+        "iteration cap (default 1000, at most " + std::to_string(kMaxIterations) + ")"},
        {"tol", "T", "convergence tolerance in metres (default 1e-9)"},
        {"json", "", "print JSON"}},
       run};

@@ -45,12 +45,37 @@ void print_notes(const Model& model, std::ostream& err, std::string_view command
     err << "marionette " << command << ": note: " << note << '\n';
 }
 
+Result<double> parse_number_arg(std::string_view text, std::string_view option,
+                                std::string_view what, bool angle) {
+  const auto v = angle ? parse_angle(text) : parse_number(text);
+  if (v && within_file_range(*v)) return *v;
+  return make_error(std::string(option) + ": expected " + std::string(what) + ", got " +
+                    marionette::quoted(text) +
+                    (v ? " (numbers are " + std::string(kFileNumberRange) + ")" : ""));
+}
+
+Result<std::vector<double>> parse_number_list_arg(std::string_view text, std::string_view option,
+                                                  std::string_view what, bool angle) {
+  std::vector<double> out;
+  if (text.empty()) return out;
+  for (;;) {
+    const std::size_t cut = text.find(',');
+    Result<double> v = parse_number_arg(text.substr(0, cut), option, what, angle);
+    if (!v) return make_error(v.error());
+    out.push_back(*v);
+    if (cut == std::string_view::npos) return out;
+    text.remove_prefix(cut + 1);
+  }
+}
+
 Result<std::vector<double>> parse_exact_list(std::string_view text, std::size_t count,
                                              std::string_view option, std::string_view what) {
-  const auto values = parse_number_list(text, ',', /*angles=*/false);
-  if (!values)
+  const auto parsed = parse_number_list(text, ',', /*angles=*/false);
+  if (!parsed)
     return make_error(std::string(option) + ": expected comma-separated numbers, got " +
                       marionette::quoted(text));
+  Result<std::vector<double>> values = parse_number_list_arg(text, option, "a number");
+  if (!values) return make_error(values.error());
   if (values->size() != count)
     return make_error(std::string(option) + ": expected " + std::to_string(count) + " numbers (" +
                       std::string(what) + "), got " + std::to_string(values->size()));
@@ -82,6 +107,10 @@ Result<Pin> parse_pin(std::string_view text, const Skeleton& skeleton) {
   if (!target || target->size() != 3)
     return make_error("--pin: expected 3 numbers wx,wy,wz after '=', got " +
                       marionette::quoted(text.substr(eq + 1)));
+  // within the cap of every number a user gives
+  for (const auto& part : {text.substr(colon + 1, eq - colon - 1), text.substr(eq + 1)})
+    if (Result<std::vector<double>> v = parse_number_list_arg(part, "--pin", "a coordinate"); !v)
+      return make_error(v.error());
   pin.p_body = Vec3((*local)[0], (*local)[1], (*local)[2]);
   pin.target = Vec3((*target)[0], (*target)[1], (*target)[2]);
   return pin;

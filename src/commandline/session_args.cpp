@@ -45,6 +45,10 @@ Result<void> apply_camera(std::string_view text, OrbitCamera& camera) {
   const auto yaw = parse_angle(parts[0]), pitch = parse_angle(parts[1]);
   const auto distance = parse_number(parts[2]);
   if (!yaw || !pitch || !distance || !(*distance > 0.0)) return bad();
+  // every number within the cap (text.hpp), as in files
+  for (const std::string& part : parts)
+    if (Result<double> v = parse_number_arg(part, "--camera", "a number", true); !v)
+      return make_error(v.error());
   if (std::abs(*pitch) > OrbitCamera::kMaxPitch)
     return make_error("--camera: pitch must be within +-89deg, got " +
                       marionette::quoted(parts[1]));
@@ -114,9 +118,8 @@ Result<PosingSession> session_from_args(const ParsedArgs& args, const Viewport& 
       return make_error("--mode: expected 'fk' or 'ik', got " + marionette::quoted(*m));
   }
   if (const auto t = args.get("time")) {
-    const auto seconds = parse_number(*t);
-    if (!seconds)
-      return make_error("--time: expected a number of seconds, got " + marionette::quoted(*t));
+    Result<double> seconds = parse_number_arg(*t, "--time", "a number of seconds");
+    if (!seconds) return make_error(seconds.error());
     session.set_animation_time(*seconds);
   }
   session.set_mode(mode);

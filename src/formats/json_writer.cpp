@@ -50,13 +50,30 @@ JsonWriter& JsonWriter::key(std::string_view k) {
   out_ += json_escape(k);
   out_ += "\":";
   after_key_ = true;
+  last_key_ = std::string(k);
   return *this;
 }
 
 JsonWriter& JsonWriter::value(double v) {
   separate();
-  out_ += std::isfinite(v) ? format_number(v) : "null";
+  if (std::isfinite(v)) {
+    out_ += format_number(v);
+    return *this;
+  }
+  // never null: the document is marked invalid, and text() says where
+  const char* shown = std::isnan(v) ? "NaN" : v > 0 ? "Infinity" : "-Infinity";
+  out_ += shown;
+  if (!non_finite_)
+    non_finite_ = (last_key_.empty() ? std::string("a number") : quoted(last_key_)) + " is " +
+                  (std::isnan(v) ? "nan"
+                   : v > 0       ? "inf"
+                                 : "-inf");
   return *this;
+}
+
+Result<std::string> JsonWriter::text() const {
+  if (non_finite_) return make_error("JSON: " + *non_finite_ + ", not a finite number");
+  return out_;
 }
 
 JsonWriter& JsonWriter::value(int v) {

@@ -17,6 +17,7 @@
 #include "marionette/media/video_encoder.hpp"
 #include "marionette/render/gl_status.hpp"
 #include "marionette/session/demo_runner.hpp"
+#include "marionette/session/demo_script.hpp"
 
 namespace marionette::cli {
 namespace {
@@ -169,6 +170,13 @@ int record(const RecordJob& job, PosingSession& session, std::ostream& out, std:
       err << prefix << job.clip->string() << ": the clip has no keys\n";
       return kExitBadInput;
     }
+    // as long as a demo script may be: the frame count stays bounded
+    if (!(session.clip().duration() <= kMaxDemoSeconds)) {
+      err << prefix << job.clip->string() << ": the clip spans "
+          << format_number(session.clip().duration()) << " s; a recording lasts at most "
+          << format_number(kMaxDemoSeconds) << " s\n";
+      return kExitBadInput;
+    }
     clip_start = session.clip().start_time();
     frame_count = 1 + static_cast<int>(std::lround(session.clip().duration() * job.fps));
   }
@@ -282,7 +290,9 @@ Command record_command() {
   std::vector<OptionSpec> options = session_options(/*model_required=*/false);
   options.push_back(
       {"demo", "NAME|FILE", "a demo script (docs/demos.md): a name in demos/ or a file"});
-  options.push_back({"clip", "FILE", "a .clip to play on --model instead (docs/clips.md)"});
+  options.push_back({"clip", "FILE",
+                     "a .clip to play on --model instead (docs/clips.md; at most " +
+                         format_number(kMaxDemoSeconds) + " s long, as a script)"});
   options.push_back({"fps", "N", "frames per second (default 30)"});
   options.push_back({"frames", "DIR", "write frame_000001.png, ... into DIR"});
   options.push_back({"video", "FILE", "write an H.264 MP4 (needs ffmpeg on PATH)"});
@@ -300,6 +310,7 @@ Command record_command() {
           "a temporary name and renamed when ffmpeg has finished: the final name never holds a\n"
           "partial file. If ffmpeg is missing or fails, the PNG frames are still written and the\n"
           "exit status is 1. Bad input (a script or clip error, file:line) exits with 2.\n"
+          "Ctrl+C (or SIGTERM) stops ffmpeg and removes the unfinished video.\n"
           "The session options (--model, --camera, --mode, ...) set the state before the script\n"
           "starts; a script usually chooses its own models.",
           options,

@@ -24,6 +24,17 @@ void print_notes(const Model& model, std::ostream& err, std::string_view command
 // The directory of the bundled models.
 std::filesystem::path bundled_models_dir();
 
+// The value of a number option: finite and within +-kMaxFileNumber (text.hpp: the cap every
+// number a user gives keeps to, on the command line as in files), an angle in radians or with
+// "deg" when `angle`; else "OPTION: expected WHAT, got 'TEXT'", with "(numbers are within +-1e9)"
+// when it is a number beyond the cap.
+Result<double> parse_number_arg(std::string_view text, std::string_view option,
+                                std::string_view what, bool angle = false);
+
+// Comma-separated numbers, each as parse_number_arg takes them ("" is an empty list).
+Result<std::vector<double>> parse_number_list_arg(std::string_view text, std::string_view option,
+                                                  std::string_view what, bool angle = false);
+
 // "a,b,c" with exactly `count` numbers; `option` names the option in errors ("--q").
 Result<std::vector<double>> parse_exact_list(std::string_view text, std::size_t count,
                                              std::string_view option, std::string_view what);
