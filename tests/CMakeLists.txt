@@ -2,9 +2,14 @@
 # layer's tests include that layer and those it may use (cmake/layers.cmake), and tests/support.
 find_package(GTest REQUIRED)
 include(GoogleTest)
+# independent references: JSON parsed by nlohmann/json, matrices checked against Eigen (Debian
+# nlohmann-json3-dev, libeigen3-dev; ./dev test installs both)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
 add_library(marionette_test_support STATIC
-  support/json_reader.cpp
+  support/environment_skip.cpp
+  support/json.cpp
   support/run_command.cpp
   support/test_models.cpp
 )
@@ -14,7 +19,7 @@ target_compile_definitions(marionette_test_support PUBLIC
   MARIONETTE_MODELS_DIR="${PROJECT_SOURCE_DIR}/models"
   MARIONETTE_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 target_link_libraries(marionette_test_support PUBLIC marionette_formats marionette_kinematics
-  marionette_numerics GTest::gtest PRIVATE marionette_warnings)
+  marionette_numerics GTest::gtest nlohmann_json::nlohmann_json PRIVATE marionette_warnings)
 
 # marionette_add_test(NAME SOURCES... [LIBS ...]): one test binary, its cases discovered by CTest
 function(marionette_add_test name)
@@ -33,7 +38,7 @@ target_compile_definitions(architecture_tests PRIVATE MARIONETTE_SOURCE_DIR="${P
 set_property(DIRECTORY ${PROJECT_SOURCE_DIR} APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
              ${PROJECT_SOURCE_DIR}/cmake/layers.cmake)
 
-marionette_add_test(numerics_tests LABELS numerics LIBS marionette_numerics SOURCES
+marionette_add_test(numerics_tests LABELS numerics LIBS marionette_numerics Eigen3::Eigen SOURCES
   numerics/linalg_test.cpp
   numerics/math_test.cpp
   numerics/svd_test.cpp
@@ -60,6 +65,7 @@ marionette_add_test(formats_tests LABELS formats LIBS marionette_formats SOURCES
   formats/bvh_test.cpp
   formats/clip_file_test.cpp
   formats/file_io_test.cpp
+  formats/json_writer_test.cpp
   formats/model_file_test.cpp
   formats/model_list_test.cpp
   formats/model_test.cpp
@@ -168,17 +174,22 @@ endif()
 # suppressions (tests/lsan.supp: third-party libraries only).
 marionette_add_fuzz_checks()
 add_executable(reliability_tests
+  reliability/bad_command_lines.cpp
+  reliability/big_model_test.cpp
+  reliability/bad_command_lines_test.cpp
   reliability/bad_inputs.cpp
   reliability/bad_inputs_cli_test.cpp
   reliability/bad_inputs_test.cpp
   reliability/fuzz_regression_test.cpp
   reliability/leak_check_test.cpp
+  reliability/saving_commands_test.cpp
   reliability/saving_test.cpp
 )
 target_link_libraries(reliability_tests PRIVATE marionette_test_support marionette_fuzz_checks
-                      marionette_session GTest::gtest_main marionette_warnings)
+                      marionette_session marionette_media GTest::gtest_main marionette_warnings)
 target_compile_definitions(reliability_tests PRIVATE MARIONETTE_FUZZ_DIR="${PROJECT_SOURCE_DIR}/fuzz"
-                           $<$<TARGET_EXISTS:marionette_headless>:MARIONETTE_HAVE_HEADLESS>)
+                           $<$<TARGET_EXISTS:marionette_headless>:MARIONETTE_HAVE_HEADLESS>
+                           $<$<TARGET_EXISTS:marionette_app>:MARIONETTE_HAVE_WINDOW>)
 add_dependencies(reliability_tests marionette)
 gtest_discover_tests(reliability_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS reliability
   ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp:print_suppressions=0")

@@ -5,8 +5,9 @@
 
 #include <optional>
 
-#include "json_reader.hpp"
+#include "json.hpp"
 #include "marionette/formats/clip_file.hpp"
+#include "marionette/formats/file_io.hpp"
 #include "marionette/formats/text.hpp"
 #include "marionette/media/image.hpp"
 #include "marionette/session/framing.hpp"
@@ -90,19 +91,19 @@ TEST_F(WindowEndToEnd, NumberKeySpaceClickAndDragPosesTheChain) {
   // the state file
   const std::optional<test::WindowStateFile> state = read_state(state_path);
   ASSERT_TRUE(state);
-  const test::JsonValue& st = state->json;
-  EXPECT_EQ(st["mode"].string, "ik");
-  EXPECT_EQ(st["model"].string, "chain10");
-  EXPECT_EQ(st["gl_errors"].number, 0);
-  EXPECT_EQ(st["viewport"].numbers(), (std::vector<double>{800, 600}));
-  ASSERT_EQ(st["pins"].size(), 1u) << state->text;
-  const test::JsonValue& pin = st["pins"][0];
-  EXPECT_EQ(pin["link"].string, "link10");
-  EXPECT_LT(glm::length(test::json_vec3(pin["body_point"]) - grabbed.p_body), 1e-9)
+  const test::Json& st = state->json;
+  EXPECT_EQ(st.at("mode").get<std::string>(), "ik");
+  EXPECT_EQ(st.at("model").get<std::string>(), "chain10");
+  EXPECT_EQ(st.at("gl_errors").get<double>(), 0);
+  EXPECT_EQ(st.at("viewport").get<std::vector<double>>(), (std::vector<double>{800, 600}));
+  ASSERT_EQ(st.at("pins").size(), 1u) << state->text;
+  const test::Json& pin = st.at("pins").at(0);
+  EXPECT_EQ(pin.at("link").get<std::string>(), "link10");
+  EXPECT_LT(glm::length(test::json_vec3(pin.at("body_point")) - grabbed.p_body), 1e-9)
       << "the pin is not at the point under the press";
 
   // the target moved in the view plane through the grabbed point, and sits under the release
-  const Vec3 target = test::json_vec3(pin["target"]);
+  const Vec3 target = test::json_vec3(pin.at("target"));
   const Vec3 start = grabbed.p_world;
   EXPECT_NEAR(dot(target - start, camera.forward()), 0.0, 1e-9);
   const Ray ray = pixel_ray(camera, kWindow, release);
@@ -115,26 +116,27 @@ TEST_F(WindowEndToEnd, NumberKeySpaceClickAndDragPosesTheChain) {
   EXPECT_NEAR(dot(target - start, camera.right()), -120 * metres_per_pixel, 1e-9);
 
   // and the chain's tip followed it: in the chain's plane (it cannot leave it), and on screen
-  const Vec3 reached = test::json_vec3(pin["reached"]);
+  const Vec3 reached = test::json_vec3(pin.at("reached"));
   EXPECT_NEAR(reached.x, target.x, 5e-3);
   EXPECT_NEAR(reached.z, target.z, 5e-3);
   EXPECT_LT(glm::length(world_to_pixel(camera, kWindow, reached).pixel - release), 3.0);
-  const std::vector<double> q = st["q"].numbers();
+  const std::vector<double> q = st.at("q").get<std::vector<double>>();
   ASSERT_EQ(q.size(), 10u);
   EXPECT_GT(std::abs(q[0]) + std::abs(q[1]) + std::abs(q[2]), 0.05);
 
   // `marionette render` of the same state matches what the window showed
   std::string qs;
   for (double x : q) qs += (qs.empty() ? "" : ",") + format_number(x);
-  const test::JsonValue& c = st["camera"];
-  const std::string cam = format_number(c["yaw"].number) + "," + format_number(c["pitch"].number) +
-                          "," + format_number(c["distance"].number) + "," +
-                          vec(test::json_vec3(c["target"]));
+  const test::Json& c = st.at("camera");
+  const std::string cam = format_number(c.at("yaw").get<double>()) + "," +
+                          format_number(c.at("pitch").get<double>()) + "," +
+                          format_number(c.at("distance").get<double>()) + "," +
+                          vec(test::json_vec3(c.at("target")));
   const std::string rendered = dir_ + "/render.png";
   const test::CommandResult rr = test::run_command(
-      test::marionette_exe() + " render --model " + st["model_file"].string + " --q " + qs +
-      " --mode ik --pin link10:" + vec(test::json_vec3(pin["body_point"])) + "=" + vec(target) +
-      " --camera " + cam + " --size 800x600 --ui --out " + rendered);
+      test::marionette_exe() + " render --model " + st.at("model_file").get<std::string>() +
+      " --q " + qs + " --mode ik --pin link10:" + vec(test::json_vec3(pin.at("body_point"))) + "=" +
+      vec(target) + " --camera " + cam + " --size 800x600 --ui --out " + rendered);
   ASSERT_EQ(rr.exit_code, 0) << rr.err;
   Result<media::Image> from_render = media::read_png(rendered);
   ASSERT_TRUE(from_render.ok()) << from_render.error();
@@ -148,6 +150,41 @@ TEST_F(WindowEndToEnd, NumberKeySpaceClickAndDragPosesTheChain) {
     EXPECT_LE(d.fraction_over, kMaxDifferingFraction) << path << " vs " << rendered;
     EXPECT_LE(d.mean_abs, kMaxMeanDifference) << path << " vs " << rendered;
   }
+}
+
+// `shell` (a sh command line that ends by printing "exit=STATUS") under a fresh Xvfb.
+test::CommandResult under_xvfb(const std::string& shell) {
+  return test::run_command(
+      "xvfb-run -a -s '-screen 0 1024x768x24 -noreset' bash -o pipefail -c \"" + shell +
+      "; echo exit=\\$?\"");
+}
+
+TEST_F(WindowEndToEnd, AStateFileThatCannotBeWrittenExitsOne) {
+  // one rule for every command (issue 17, item 13): a failure to write exits 1. A directory at
+  // --state-out is found before the window opens; a full disk (the file size limit) when the state
+  // is written on exit, and the old state file stays whole
+  const std::string sub = dir_ + "/sub", state = dir_ + "/state.json";
+  std::filesystem::create_directory(sub);
+  ASSERT_TRUE(write_file_atomic(state, "the old state\n").ok());
+  const test::CommandResult folder =
+      under_xvfb(test::marionette_exe() + " window --model arm2 --frames 3 --state-out " + sub);
+  EXPECT_NE(folder.out.find("exit=1"), std::string::npos) << folder.out << folder.err;
+  EXPECT_NE(folder.err.find("marionette: --state-out: " + sub +
+                            ": not a regular file (a directory), not replaced\n"),
+            std::string::npos)
+      << folder.err;
+  EXPECT_TRUE(std::filesystem::is_empty(sub));
+  const test::CommandResult full =
+      under_xvfb("(trap '' XFSZ; ulimit -f 0; export MESA_SHADER_CACHE_DISABLE=true; exec " +
+                 test::marionette_exe() + " window --model arm2 --frames 3 --autosave-dir " + dir_ +
+                 "/autosave --state-out " + state + ") 2>&1 | cat");
+  EXPECT_NE(full.out.find("marionette: " + state + ": write failed (File too large)"),
+            std::string::npos)
+      << full.out << full.err;
+  EXPECT_NE(full.out.find("exit=1"), std::string::npos) << full.out << full.err;
+  EXPECT_EQ(*read_file(state), "the old state\n");
+  for (const auto& e : std::filesystem::directory_iterator(dir_))
+    EXPECT_EQ(e.path().filename().string().find(".partial"), std::string::npos) << e.path();
 }
 
 TEST_F(WindowEndToEnd, RightClickRemovesAPinAndTheWindowQuitsCleanly) {
@@ -169,9 +206,9 @@ TEST_F(WindowEndToEnd, RightClickRemovesAPinAndTheWindowQuitsCleanly) {
   ASSERT_NE(r.out.find("exit=0"), std::string::npos) << r.out << r.err;
   const std::optional<test::WindowStateFile> state = read_state(state_path);
   ASSERT_TRUE(state);
-  EXPECT_EQ(state->json["mode"].string, "ik");
-  EXPECT_EQ(state->json["pins"].size(), 0u) << state->text;
-  EXPECT_GT(state->json["frames"].number, 3);
+  EXPECT_EQ(state->json.at("mode").get<std::string>(), "ik");
+  EXPECT_EQ(state->json.at("pins").size(), 0u) << state->text;
+  EXPECT_GT(state->json.at("frames").get<double>(), 3);
 }
 
 TEST_F(WindowEndToEnd, KeysStoredWithKPlayBackInterpolatedWithP) {
@@ -219,13 +256,14 @@ TEST_F(WindowEndToEnd, KeysStoredWithKPlayBackInterpolatedWithP) {
 
   const std::optional<test::WindowStateFile> state = read_state(state_path);
   ASSERT_TRUE(state);
-  const test::JsonValue& st = state->json;
-  const test::JsonValue& keys = st["clip"]["keys"];
+  const test::Json& st = state->json;
+  const test::Json& keys = st.at("clip").at("keys");
   ASSERT_EQ(keys.size(), 2u) << state->text;
-  EXPECT_EQ(keys[0]["time"].number, 0.0);
-  EXPECT_EQ(keys[1]["time"].number, 4.0);
-  EXPECT_TRUE(st["playing"].boolean) << state->text;
-  const std::vector<double> a = keys[0]["q"].numbers(), b = keys[1]["q"].numbers();
+  EXPECT_EQ(keys[0].at("time").get<double>(), 0.0);
+  EXPECT_EQ(keys[1].at("time").get<double>(), 4.0);
+  EXPECT_TRUE(st.at("playing").get<bool>()) << state->text;
+  const std::vector<double> a = keys[0].at("q").get<std::vector<double>>(),
+                            b = keys[1].at("q").get<std::vector<double>>();
   ASSERT_EQ(a.size(), 10u);
   ASSERT_EQ(b.size(), 10u);
   // the drag made the two keys differ
@@ -233,10 +271,10 @@ TEST_F(WindowEndToEnd, KeysStoredWithKPlayBackInterpolatedWithP) {
   for (std::size_t k = 0; k < a.size(); ++k) apart = std::max(apart, std::abs(b[k] - a[k]));
   ASSERT_GT(apart, 0.05) << "the drag did not pose the chain";
   // the pose is the clip at the playhead, between the keys (chain10's joints interpolate linearly)
-  const double t = st["playhead"].number;
+  const double t = st.at("playhead").get<double>();
   EXPECT_GT(t, 0.2);
   EXPECT_LT(t, 3.8);
-  const std::vector<double> q = st["q"].numbers();
+  const std::vector<double> q = st.at("q").get<std::vector<double>>();
   ASSERT_EQ(q.size(), 10u);
   double from_a = 0.0, from_b = 0.0;
   for (std::size_t k = 0; k < q.size(); ++k) {
@@ -251,7 +289,7 @@ TEST_F(WindowEndToEnd, KeysStoredWithKPlayBackInterpolatedWithP) {
   Result<Clip> saved = load_clip_file(clip_path, &s);
   ASSERT_TRUE(saved.ok()) << saved.error();
   EXPECT_EQ(saved->keys.size(), 2u);
-  EXPECT_FALSE(st["clip"]["modified"].boolean);
+  EXPECT_FALSE(st.at("clip").at("modified").get<bool>());
   EXPECT_FALSE(std::filesystem::exists(dir_ + "/autosave/chain10.clip"));
 }
 
@@ -270,10 +308,11 @@ TEST_F(WindowEndToEnd, CtrlZUndoesKeysCtrlShiftZRedoesAndAFailedLoadChangesNothi
   ASSERT_NE(r.out.find("exit=0"), std::string::npos) << r.out << r.err;
   const std::optional<test::WindowStateFile> state = read_state(state_path);
   ASSERT_TRUE(state);
-  const test::JsonValue& st = state->json;
-  EXPECT_EQ(st["clip"]["keys"].size(), 2u) << state->text;
-  EXPECT_EQ(st["redo_depth"].number, 1) << state->text;
-  EXPECT_NE(st["status"].string.find("missing.clip"), std::string::npos) << state->text;
+  const test::Json& st = state->json;
+  EXPECT_EQ(st.at("clip").at("keys").size(), 2u) << state->text;
+  EXPECT_EQ(st.at("redo_depth").get<double>(), 1) << state->text;
+  EXPECT_NE(st.at("status").get<std::string>().find("missing.clip"), std::string::npos)
+      << state->text;
   // the unsaved clip went to the recovery file on exit
   EXPECT_TRUE(std::filesystem::exists(dir_ + "/autosave/chain10.clip"));
 }

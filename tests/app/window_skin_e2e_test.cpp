@@ -5,7 +5,7 @@
 
 #include <optional>
 
-#include "json_reader.hpp"
+#include "json.hpp"
 #include "marionette/motion/skin.hpp"
 #include "marionette/session/framing.hpp"
 #include "marionette/view/skin_picking.hpp"
@@ -91,17 +91,18 @@ TEST_F(SkinWindowEndToEnd, SThenADragOnTheSkinnedHandBendsTheClickedFinger) {
 
   const std::optional<test::WindowStateFile> state = read_state(state_path);
   ASSERT_TRUE(state);
-  const test::JsonValue& st = state->json;
-  EXPECT_TRUE(st["skin"].boolean) << "S did not show the skin";
-  EXPECT_EQ(st["gl_errors"].number, 0);
-  ASSERT_EQ(st["pins"].size(), 1u) << state->text;
-  const test::JsonValue& pin = st["pins"][0];
-  EXPECT_EQ(pin["link"].string, "ring_middle_phalanx") << "the pin is not on the clicked finger";
-  EXPECT_LT(glm::length(test::json_vec3(pin["body_point"]) - grabbed.p_body), 1e-6)
+  const test::Json& st = state->json;
+  EXPECT_TRUE(st.at("skin").get<bool>()) << "S did not show the skin";
+  EXPECT_EQ(st.at("gl_errors").get<double>(), 0);
+  ASSERT_EQ(st.at("pins").size(), 1u) << state->text;
+  const test::Json& pin = st.at("pins").at(0);
+  EXPECT_EQ(pin.at("link").get<std::string>(), "ring_middle_phalanx")
+      << "the pin is not on the clicked finger";
+  EXPECT_LT(glm::length(test::json_vec3(pin.at("body_point")) - grabbed.p_body), 1e-6)
       << "the pin is not at the skin point under the press";
 
   // the ring finger bent toward the palm; the other fingers stayed (nearly) where they were
-  const std::vector<double> q = st["q"].numbers();
+  const std::vector<double> q = st.at("q").get<std::vector<double>>();
   ASSERT_EQ(q.size(), static_cast<std::size_t>(s.dof_count()));
   auto flexion = [&](const char* f) {
     double sum = 0.0;
@@ -112,7 +113,8 @@ TEST_F(SkinWindowEndToEnd, SThenADragOnTheSkinnedHandBendsTheClickedFinger) {
   EXPECT_GT(flexion("ring"), 0.15) << state->text;
   for (const char* other : {"index", "middle", "little"})
     EXPECT_LT(std::abs(flexion(other)), 0.02) << other << "\n" << state->text;
-  const Vec3 reached = test::json_vec3(pin["reached"]), target = test::json_vec3(pin["target"]);
+  const Vec3 reached = test::json_vec3(pin.at("reached")),
+             target = test::json_vec3(pin.at("target"));
   EXPECT_LT(glm::length(reached - target), 0.01) << "the finger did not follow the drag";
   EXPECT_GT(glm::length(target - grabbed.p_world), 0.01);
 }

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "environment_skip.hpp"
 #include "marionette/formats/file_io.hpp"
 
 namespace marionette::test {
@@ -20,15 +21,16 @@ std::string xdotool_pixel(const Vec2& p) {
   return std::to_string(static_cast<int>(p.x)) + " " + std::to_string(static_cast<int>(p.y));
 }
 
-Vec3 json_vec3(const JsonValue& v) {
-  const std::vector<double> n = v.numbers();
+Vec3 json_vec3(const Json& v) {
+  const std::vector<double> n = v.get<std::vector<double>>();
   return {n.at(0), n.at(1), n.at(2)};
 }
 
 void XvfbWindowTest::SetUp() {
   if (!have_program("xvfb-run") || !have_program("xdotool"))
-    GTEST_SKIP() << "xvfb-run or xdotool is not installed (apt-get install xvfb xauth xdotool): "
-                    "the real-window tests need them";
+    MARIONETTE_SKIP()
+        << "xvfb-run or xdotool is not installed (apt-get install xvfb xauth xdotool): "
+           "the real-window tests need them";
   dir_ = make_temp_dir(tag_);
 }
 
@@ -81,7 +83,7 @@ std::optional<WindowStateFile> XvfbWindowTest::read_state(const std::string& pat
     ADD_FAILURE() << text.error();
     return std::nullopt;
   }
-  std::optional<JsonValue> json = parse_json(*text);
+  std::optional<Json> json = parse_json(*text);
   if (!json) {
     ADD_FAILURE() << "the state file is not JSON:\n" << *text;
     return std::nullopt;

@@ -7,7 +7,7 @@
 #include <optional>
 #include <string>
 
-#include "json_reader.hpp"
+#include "json.hpp"
 #include "marionette/numerics/math.hpp"
 #include "marionette/view/camera.hpp"
 #include "run_command.hpp"
@@ -21,12 +21,12 @@ bool have_program(const char* program);
 std::string xdotool_pixel(const Vec2& p);
 
 // A JSON array of three numbers as a vector.
-Vec3 json_vec3(const JsonValue& v);
+Vec3 json_vec3(const Json& v);
 
 // The window's --state-out file: its text (for failure messages) and its JSON.
 struct WindowStateFile {
   std::string text;
-  JsonValue json;
+  Json json;
 };
 
 // A fixture whose tests drive real windows: skipped when xvfb-run or xdotool is missing; each test

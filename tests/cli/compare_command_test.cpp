@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "environment_skip.hpp"
 #include "run_command.hpp"
 
 namespace marionette {
@@ -110,7 +111,7 @@ TEST(CompareCommand, WritesCsvAndPngForEveryRun) {
     EXPECT_NE(r.out.find(s), std::string::npos) << s;
   // the PNG (unless built without stb, which compare says): its signature, and more than a
   // blank image's worth of bytes
-  if (r.err.find("built without stb_image_write") != std::string::npos) GTEST_SKIP() << r.err;
+  if (r.err.find("built without stb_image_write") != std::string::npos) MARIONETTE_SKIP() << r.err;
   EXPECT_EQ(r.err, "");
   const std::string png = read_file(dir + "/compare.png");
   ASSERT_GT(png.size(), 8u) << r.err;
@@ -145,7 +146,20 @@ TEST(CompareCommand, BadInputExitsTwoWithOneLine) {
       {"--solvers dls,newton",
        "marionette compare: --solvers: unknown solver 'newton' (solvers: dls, transpose, pinv, "
        "sdls, ccd, fabrik)\n"},
-      {"--steps 0", "marionette compare: --steps: expected a positive whole number, got '0'\n"},
+      {"--steps 0",
+       "marionette compare: --steps: expected a whole number from 1 to 100000, got '0'\n"},
+      // every count has an upper bound (issue 17, item 16)
+      {"--steps 1000000000",
+       "marionette compare: --steps: expected a whole number from 1 to 100000, got "
+       "'1000000000'\n"},
+      {"--hold 100001",
+       "marionette compare: --hold: expected a whole number from 1 to 100000, got '100001'\n"},
+      {"--trials 1001",
+       "marionette compare: --trials: expected a whole number from 0 to 1000, got '1001'\n"},
+      // every number within +-1e9 (item 3)
+      {"--deltas 1e-3,1e308",
+       "marionette compare: --deltas: expected a positive number, got '1e308' (numbers are "
+       "within +-1e9)\n"},
       {"--deltas 1e-3,-1", "marionette compare: --deltas: every factor must be positive\n"},
       {"--models /nonexistent/x.model",
        "marionette compare: /nonexistent/x.model: cannot open (No such file or directory)\n"},

@@ -196,7 +196,24 @@ TEST(DampingStudyArgs, BadOptionsAreOneLineAndExitTwo) {
        "marionette damping-study: --deltas: expected LO:HI:N (0 < LO <= HI, N a positive whole "
        "number), got '1e-8:10'\n"},
       {"--frames 0",
-       "marionette damping-study: --frames: expected a positive whole number, got '0'\n"},
+       "marionette damping-study: --frames: expected a whole number from 1 to 100000, got "
+       "'0'\n"},
+      // every count has an upper bound (issue 17, item 16)
+      {"--frames 1000000000",
+       "marionette damping-study: --frames: expected a whole number from 1 to 100000, got "
+       "'1000000000'\n"},
+      {"--hold 1000000000",
+       "marionette damping-study: --hold: expected a whole number from 1 to 100000, got "
+       "'1000000000'\n"},
+      {"--steps-per-frame 51",
+       "marionette damping-study: --steps-per-frame: expected a whole number from 1 to 50, got "
+       "'51'\n"},
+      {"--deltas 1e-3:1e-1:100000000",
+       "marionette damping-study: --deltas: at most 1000 deltas, got 100000000\n"},
+      // every number within +-1e9 (item 3)
+      {"--deltas 1e-3:1e300:3",
+       "marionette damping-study: --deltas: expected a positive delta, got '1e300' (numbers are "
+       "within +-1e9)\n"},
       {"--frames 2",
        "marionette damping-study: --frames: at least 3 frames are needed to measure jitter\n"},
       {"--guard maybe",

@@ -3,7 +3,7 @@
 
 #include <cmath>
 
-#include "json_reader.hpp"
+#include "json.hpp"
 #include "run_command.hpp"
 
 namespace marionette {
@@ -21,24 +21,27 @@ TEST(FkCommand, JsonForArm2AtAPose) {
   const auto doc = test::parse_json(r.out);
   ASSERT_TRUE(doc.has_value()) << r.out;
   const auto& j = *doc;
-  EXPECT_EQ(j["dof"].number, 2);
-  ASSERT_EQ(j["joints"].size(), 3u);
-  EXPECT_EQ(j["joints"][0]["name"].string, "base");
-  EXPECT_TRUE(j["joints"][0]["parent"].is_null());
-  EXPECT_EQ(j["joints"][2]["parent"].string, "shoulder");
-  EXPECT_EQ(j["joints"][2]["type"].string, "revolute");
-  EXPECT_EQ(j["joints"][2]["link"].string, "forearm");
-  EXPECT_EQ(j["joints"][2]["dof"].number, 1);
-  const auto axis = j["joints"][2]["axis"].numbers();
+  EXPECT_EQ(j.at("dof").get<double>(), 2);
+  ASSERT_EQ(j.at("joints").size(), 3u);
+  EXPECT_EQ(j.at("joints").at(0).at("name").get<std::string>(), "base");
+  EXPECT_TRUE(j.at("joints").at(0).at("parent").is_null());
+  EXPECT_EQ(j.at("joints").at(2).at("parent").get<std::string>(), "shoulder");
+  EXPECT_EQ(j.at("joints").at(2).at("type").get<std::string>(), "revolute");
+  EXPECT_EQ(j.at("joints").at(2).at("link").get<std::string>(), "forearm");
+  EXPECT_EQ(j.at("joints").at(2).at("dof").get<double>(), 1);
+  const auto axis = j.at("joints").at(2).at("axis").get<std::vector<double>>();
   EXPECT_NEAR(axis[1], -1.0, 1e-15);
-  const auto world = j["joints"][2]["world"].numbers();  // column-major, translation last
+  const auto world = j.at("joints")
+                         .at(2)
+                         .at("world")
+                         .get<std::vector<double>>();  // column-major, translation last
   ASSERT_EQ(world.size(), 16u);
   EXPECT_NEAR(world[12], 0.0, 1e-12);
   EXPECT_NEAR(world[14], 1.8, 1e-12);
   EXPECT_EQ(world[15], 1.0);
-  ASSERT_EQ(j["links"].size(), 3u);
-  EXPECT_EQ(j["links"][1]["name"].string, "upper_arm");
-  EXPECT_EQ(j["com"].numbers().size(), 3u);
+  ASSERT_EQ(j.at("links").size(), 3u);
+  EXPECT_EQ(j.at("links").at(1).at("name").get<std::string>(), "upper_arm");
+  EXPECT_EQ(j.at("com").get<std::vector<double>>().size(), 3u);
 }
 
 TEST(FkCommand, BundledNameAndDefaultRestPose) {
@@ -46,8 +49,8 @@ TEST(FkCommand, BundledNameAndDefaultRestPose) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto doc = test::parse_json(r.out);
   ASSERT_TRUE(doc.has_value());
-  EXPECT_EQ((*doc)["dof"].number, 10);
-  const auto world = (*doc)["joints"][10]["world"].numbers();
+  EXPECT_EQ(doc->at("dof").get<double>(), 10);
+  const auto world = doc->at("joints").at(10).at("world").get<std::vector<double>>();
   EXPECT_NEAR(world[14], 1.9, 1e-12);  // j10 sits 0.1 + 9 * 0.2 m up at rest
 }
 

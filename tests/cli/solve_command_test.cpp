@@ -3,7 +3,7 @@
 
 #include <cmath>
 
-#include "json_reader.hpp"
+#include "json.hpp"
 #include "run_command.hpp"
 
 namespace marionette {
@@ -25,14 +25,16 @@ TEST(SolveCommand, ReachableTargetConverges) {
   const auto doc = test::parse_json(r.out);
   ASSERT_TRUE(doc.has_value()) << r.out;
   const auto& j = *doc;
-  EXPECT_TRUE(j["converged"].boolean);
-  EXPECT_LE(j["residual"].number, 1e-9);
-  EXPECT_GT(j["iterations"].number, 0);
-  EXPECT_GE(j["time_us"].number, 0);
-  EXPECT_EQ(j["q"].numbers().size(), 2u);
-  ASSERT_EQ(j["pins"].size(), 1u);
-  EXPECT_EQ(j["pins"][0]["link"].string, "forearm");
-  EXPECT_LE(distance(j["pins"][0]["target"].numbers(), j["pins"][0]["reached"].numbers()), 1e-9);
+  EXPECT_TRUE(j.at("converged").get<bool>());
+  EXPECT_LE(j.at("residual").get<double>(), 1e-9);
+  EXPECT_GT(j.at("iterations").get<double>(), 0);
+  EXPECT_GE(j.at("time_us").get<double>(), 0);
+  EXPECT_EQ(j.at("q").get<std::vector<double>>().size(), 2u);
+  ASSERT_EQ(j.at("pins").size(), 1u);
+  EXPECT_EQ(j.at("pins").at(0).at("link").get<std::string>(), "forearm");
+  EXPECT_LE(distance(j.at("pins").at(0).at("target").get<std::vector<double>>(),
+                     j.at("pins").at(0).at("reached").get<std::vector<double>>()),
+            1e-9);
 }
 
 TEST(SolveCommand, UnreachableReportsNotConvergedWithExitZero) {
@@ -41,8 +43,8 @@ TEST(SolveCommand, UnreachableReportsNotConvergedWithExitZero) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto doc = test::parse_json(r.out);
   ASSERT_TRUE(doc.has_value());
-  EXPECT_FALSE((*doc)["converged"].boolean);
-  EXPECT_NEAR((*doc)["residual"].number, 1.5, 1e-5);
+  EXPECT_FALSE(doc->at("converged").get<bool>());
+  EXPECT_NEAR(doc->at("residual").get<double>(), 1.5, 1e-5);
 }
 
 TEST(SolveCommand, OptionsAreHonoured) {
@@ -55,17 +57,17 @@ TEST(SolveCommand, OptionsAreHonoured) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto doc = test::parse_json(r.out);
   ASSERT_TRUE(doc.has_value());
-  EXPECT_TRUE((*doc)["converged"].boolean);
-  EXPECT_LE((*doc)["residual"].number, 1e-10);
-  EXPECT_EQ((*doc)["pins"].size(), 2u);
+  EXPECT_TRUE(doc->at("converged").get<bool>());
+  EXPECT_LE(doc->at("residual").get<double>(), 1e-10);
+  EXPECT_EQ(doc->at("pins").size(), 2u);
   // --iterations 1 stops after one step
   const auto one =
       run_command(marionette_exe() +
                   " solve --model chain10 --pin link10:0,0,0.2=0.5,0,1.5 --iterations 1 --json");
   const auto d1 = test::parse_json(one.out);
   ASSERT_TRUE(d1.has_value());
-  EXPECT_EQ((*d1)["iterations"].number, 1);
-  EXPECT_FALSE((*d1)["converged"].boolean);
+  EXPECT_EQ(d1->at("iterations").get<double>(), 1);
+  EXPECT_FALSE(d1->at("converged").get<bool>());
 }
 
 TEST(SolveCommand, BadInputExitsTwoWithOneLine) {
@@ -123,9 +125,9 @@ TEST(SolveCommand, OrientationRestPullAndRestarts) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto doc = test::parse_json(r.out);
   ASSERT_TRUE(doc.has_value()) << r.out;
-  EXPECT_TRUE((*doc)["converged"].boolean);
-  EXPECT_GE((*doc)["attempts"].number, 1);
-  const auto q = (*doc)["q"].numbers();
+  EXPECT_TRUE(doc->at("converged").get<bool>());
+  EXPECT_GE(doc->at("attempts").get<double>(), 1);
+  const auto q = doc->at("q").get<std::vector<double>>();
   EXPECT_NEAR(q[0], 1.5707963267948966, 1e-6);
   EXPECT_NEAR(q[1], 0.0, 1e-6);
   // a target out of reach: restarts are tried within the budget and counted
@@ -133,13 +135,13 @@ TEST(SolveCommand, OrientationRestPullAndRestarts) {
       marionette_exe() + " solve --model arm2 --pin forearm:0.7,0,0=5,0,1 --budget-ms 3 --json");
   const auto d2 = test::parse_json(far.out);
   ASSERT_TRUE(d2.has_value()) << far.out;
-  EXPECT_FALSE((*d2)["converged"].boolean);
-  EXPECT_GT((*d2)["attempts"].number, 1);
+  EXPECT_FALSE(d2->at("converged").get<bool>());
+  EXPECT_GT(d2->at("attempts").get<double>(), 1);
   const auto none = run_command(
       marionette_exe() + " solve --model arm2 --pin forearm:0.7,0,0=5,0,1 --budget-ms 0 --json");
   const auto d3 = test::parse_json(none.out);
   ASSERT_TRUE(d3.has_value()) << none.out;
-  EXPECT_EQ((*d3)["attempts"].number, 1);
+  EXPECT_EQ(d3->at("attempts").get<double>(), 1);
 }
 
 TEST(SolveCommand, HelpListsEveryOption) {

@@ -3,7 +3,7 @@
 
 #include <string>
 
-#include "json_reader.hpp"
+#include "json.hpp"
 #include "run_command.hpp"
 
 namespace marionette {
@@ -23,9 +23,10 @@ TEST(SolveSolverOption, EveryMethodReachesAReachableTarget) {
     ASSERT_EQ(r.exit_code, 0) << name << ": " << r.err;
     const auto doc = test::parse_json(r.out);
     ASSERT_TRUE(doc.has_value()) << r.out;
-    EXPECT_EQ((*doc)["solver"].string, name);
-    EXPECT_TRUE((*doc)["converged"].boolean) << name << " residual " << (*doc)["residual"].number;
-    EXPECT_LE((*doc)["residual"].number, 1e-6) << name;
+    EXPECT_EQ(doc->at("solver").get<std::string>(), name);
+    EXPECT_TRUE(doc->at("converged").get<bool>())
+        << name << " residual " << doc->at("residual").get<double>();
+    EXPECT_LE(doc->at("residual").get<double>(), 1e-6) << name;
   }
 }
 
@@ -35,7 +36,7 @@ TEST(SolveSolverOption, DefaultIsDls) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto doc = test::parse_json(r.out);
   ASSERT_TRUE(doc.has_value());
-  EXPECT_EQ((*doc)["solver"].string, "dls");
+  EXPECT_EQ(doc->at("solver").get<std::string>(), "dls");
 }
 
 TEST(SolveSolverOption, RefusalsExitTwoWithOneLine) {

@@ -317,6 +317,25 @@ TEST(Bvh, ExportOfEveryBundledModelRoundTrips) {
   }
 }
 
+TEST(Bvh, ADeepChainExportsWithoutRecursionInLinearSize) {
+  // 20000 joints in a chain: the writer recursed per joint with one tab per level (a 200 MB
+  // hierarchy, a crash at 100000); now a stack, and the indentation stops at 32 tabs
+  const int n = 20000;
+  const Skeleton s = test::make_chain(JointType::kRevolute, n);
+  Clip clip = make_clip(s);
+  set_key(clip, 0.0, std::vector<double>(static_cast<std::size_t>(s.dof_count()), 0.1));
+  const Result<std::string> text = format_bvh(s, clip);
+  ASSERT_TRUE(text.ok()) << text.error();
+  EXPECT_LT(text->size(), static_cast<std::size_t>(n) * 400);  // 312 bytes a joint; 10 KB deep
+  std::size_t deepest = 0;
+  for (std::size_t at = 0; at < text->size(); at = text->find('\n', at) + 1)
+    deepest = std::max(deepest, text->find_first_not_of('\t', at) - at);
+  EXPECT_EQ(deepest, 33u);  // 32, and one more for the lines inside the deepest joints
+  const Result<Model> back = parse_bvh(*text, "deep.bvh");
+  ASSERT_TRUE(back.ok()) << back.error();
+  EXPECT_GE(back->skeleton.joint_count(), n);
+}
+
 TEST(Bvh, ExportUsesTheStandardLayout) {
   const Model arm = test::load_bundled("arm2.model");
   Clip clip = make_clip(arm.skeleton);

@@ -128,11 +128,14 @@ std::map<int, std::string> bundled_list() {
   return keys;
 }
 
-TEST(Models, BundledListNamesSixCharactersThatLoad) {
+TEST(Models, BundledListNamesSevenCharactersThatLoad) {
   const auto keys = bundled_list();
-  const char* const expected[] = {"arm2.model", "chain10.model",  "hand.model",
-                                  "bug.model",  "humanoid.model", "panda_like.urdf"};
-  for (int key = 1; key <= 6; ++key) {
+  const std::vector<std::string> expected = {"arm2.model",     "chain10.model",  "hand.model",
+                                             "bug.model",      "humanoid.model", "panda_like.urdf",
+                                             "telescope.model"};
+  // exactly these keys: one more or one fewer in the list fails too
+  EXPECT_EQ(keys.size(), expected.size());
+  for (int key = 1; key <= static_cast<int>(expected.size()); ++key) {
     ASSERT_TRUE(keys.count(key)) << "key " << key;
     EXPECT_EQ(keys.at(key), expected[key - 1]);
     const Result<Model> m = load_model(test::models_dir() + "/" + keys.at(key));

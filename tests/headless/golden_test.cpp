@@ -3,7 +3,8 @@
 //
 // To (re)generate the goldens after an intended change of the look or of a character:
 //   MARIONETTE_UPDATE_GOLDENS=1 ctest --test-dir BUILD -R GoldenRender
-// (see tests/golden/README.md). A character without a golden is skipped with a message saying so.
+// (see tests/golden/README.md). A character without a golden fails, saying how to make one.
+#include <gtest/gtest-spi.h>
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -65,9 +66,11 @@ void expect_matches_golden(const std::string& out, const std::string& golden,
     GTEST_SKIP() << "wrote " << golden;
   }
   if (!std::filesystem::exists(golden)) {
-    std::filesystem::remove_all(dir);
-    GTEST_SKIP() << "no golden image for " << what << " (" << golden
-                 << "); create it with MARIONETTE_UPDATE_GOLDENS=1 ctest -R GoldenRender";
+    // a missing golden is a failure, not a pass: nothing would be compared
+    FAIL() << "no golden image for " << what << " (" << golden
+           << "); create it with MARIONETTE_UPDATE_GOLDENS=1 ctest -R GoldenRender (the render is "
+              "kept in "
+           << dir << ")";
   }
   Result<media::Image> expected = media::read_png(golden);
   ASSERT_TRUE(expected.ok()) << expected.error();
@@ -122,6 +125,26 @@ TEST(GoldenRenderSkin, SkinnedHandAtAPoseMatchesTheGoldenImage) {
   EXPECT_EQ(r.err, "") << "GL errors or warnings";
   expect_matches_golden(out, std::string(MARIONETTE_GOLDEN_DIR) + "/hand_skin.png", dir,
                         "the skinned hand");
+}
+
+// A comparison whose golden image does not exist (the render a plain grey image).
+void compare_with_a_missing_golden() {
+  const std::string dir = test::make_temp_dir("golden_missing");
+  media::Image image(8, 8);
+  ASSERT_TRUE(media::write_png(image, dir + "/frame.png").ok());
+  expect_matches_golden(dir + "/frame.png", dir + "/no-such-golden.png", dir, "a test image");
+  std::filesystem::remove_all(dir);
+}
+
+TEST(GoldenRenderChecks, AMissingGoldenFailsItsTest) {
+  const char* update = std::getenv("MARIONETTE_UPDATE_GOLDENS");
+  if (update && std::string(update) == "1") GTEST_SKIP() << "updating the goldens";
+  EXPECT_FATAL_FAILURE(compare_with_a_missing_golden(), "no golden image for a test image");
+}
+
+TEST(GoldenRenderChecks, EveryBundledCharacterHasACase) {
+  // GoldenRender is instantiated from models/bundled.list: an unreadable list would leave none
+  EXPECT_GE(bundled_files().size(), 6u);
 }
 
 std::string test_name(const ::testing::TestParamInfo<std::string>& info) {

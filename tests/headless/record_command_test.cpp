@@ -1,16 +1,27 @@
 // marionette record and demo, run as a user would: videos checked with ffprobe, frames compared
 // pixel for pixel, ffmpeg missing or failing, bad scripts and options.
+#include <fcntl.h>
 #include <gtest/gtest.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
+#include <chrono>
+#include <csignal>
 #include <fstream>
 #include <sstream>
+#include <thread>
 
+#include "environment_skip.hpp"
 #include "marionette/formats/clip_file.hpp"
 #include "marionette/media/image.hpp"
 #include "marionette/media/video_encoder.hpp"
 #include "run_command.hpp"
 #include "test_models.hpp"
+
+extern char** environ;
 
 namespace marionette {
 namespace {
@@ -76,7 +87,7 @@ class RecordCommand : public ::testing::Test {
 };
 
 TEST_F(RecordCommand, WritesAnH264VideoOfTheRightSizeFrameCountAndDuration) {
-  if (!have_ffmpeg()) GTEST_SKIP() << "ffmpeg/ffprobe not installed (apt-get install ffmpeg)";
+  if (!have_ffmpeg()) MARIONETTE_SKIP() << "ffmpeg/ffprobe not installed (apt-get install ffmpeg)";
   const auto r = run_command(record("--size 800x600 --video " + out("short.mp4")));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("wrote " + out("short.mp4") + " (800x600, H.264, 11 frames at 10 fps"),
@@ -168,7 +179,7 @@ TEST_F(RecordCommand, TheDemoWithoutFfmpegIsOneLineAndLeavesNothing) {
 }
 
 TEST_F(RecordCommand, AFullDiskKeepsTheOldVideo) {
-  if (!have_ffmpeg()) GTEST_SKIP() << "ffmpeg/ffprobe not installed (apt-get install ffmpeg)";
+  if (!have_ffmpeg()) MARIONETTE_SKIP() << "ffmpeg/ffprobe not installed (apt-get install ffmpeg)";
   {
     std::ofstream old(out("v.mp4"));
     old << "the old video\n";
@@ -249,7 +260,7 @@ TEST_F(RecordCommand, PlaysAClipFrameByFrame) {
 }
 
 TEST_F(RecordCommand, OnATerminalTheProgressLineIsUpdatedInPlace) {
-  if (!program_on_path("script")) GTEST_SKIP() << "no 'script' to run under a terminal";
+  if (!program_on_path("script")) MARIONETTE_SKIP() << "no 'script' to run under a terminal";
   // script(1) gives the command a pseudo-terminal; what it printed comes back on stdout
   const auto r =
       run_command("script -qec \"" + record("--size 64x48 --frames " + out("f")) + "\" /dev/null");
@@ -259,6 +270,70 @@ TEST_F(RecordCommand, OnATerminalTheProgressLineIsUpdatedInPlace) {
   EXPECT_NE(r.out.find("\x1b[K"), std::string::npos) << r.out;
   // one line in all: the progress line ends once, at the last frame
   EXPECT_EQ(r.out.find("\nmarionette record: frame"), std::string::npos) << r.out;
+}
+
+// Starts `marionette record ... --video VIDEO` as its own process with the default signal
+// actions (a shell would start it with SIGINT ignored in the background), waits until ffmpeg is
+// writing the video's temporary, sends `signal_number`, and returns the wait status.
+int record_and_interrupt(const std::string& dir, const std::string& video, int signal_number) {
+  std::vector<std::string> args = {marionette_exe(), "record", "--demo",  "highlight",
+                                   "--size",         "64x48",  "--video", video};
+  std::vector<char*> argv;
+  for (std::string& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
+  posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, "/dev/null", O_WRONLY, 0);
+  posix_spawnattr_t attributes;
+  posix_spawnattr_init(&attributes);
+  sigset_t defaults;
+  sigemptyset(&defaults);
+  sigaddset(&defaults, SIGINT);
+  sigaddset(&defaults, SIGTERM);
+  posix_spawnattr_setsigdefault(&attributes, &defaults);
+  posix_spawnattr_setflags(&attributes, POSIX_SPAWN_SETSIGDEF);
+  pid_t pid = -1;
+  const int spawned = posix_spawn(&pid, argv[0], &actions, &attributes, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  posix_spawnattr_destroy(&attributes);
+  if (spawned != 0) return -1;
+  // the temporary holds frames: ffmpeg has started writing it
+  for (int i = 0; i < 600; ++i) {
+    bool writing = false;
+    for (const auto& e : std::filesystem::directory_iterator(dir))
+      writing = writing || (e.path().filename().string().find(".partial-") != std::string::npos &&
+                            e.file_size() > 0);
+    if (writing) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  }
+  ::kill(pid, signal_number);
+  int status = 0;
+  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }
+  return status;
+}
+
+TEST_F(RecordCommand, AnInterruptLeavesNoPartialFilesOrLogs) {
+  if (!have_ffmpeg()) MARIONETTE_SKIP() << "ffmpeg/ffprobe not installed (apt-get install ffmpeg)";
+  {
+    std::ofstream old(out("v.mp4"));
+    old << "the old video\n";
+  }
+  for (int signal_number : {SIGINT, SIGTERM}) {
+    const int status = record_and_interrupt(dir_, out("v.mp4"), signal_number);
+    // it ends as the signal says (a shell sees 130 for Ctrl+C), after removing what it made
+    ASSERT_TRUE(WIFSIGNALED(status)) << "status " << status;
+    EXPECT_EQ(WTERMSIG(status), signal_number);
+    EXPECT_EQ(names_in(dir_), std::vector<std::string>{"v.mp4"}) << "signal " << signal_number;
+    // ffmpeg was stopped too: nothing appears later
+    std::this_thread::sleep_for(std::chrono::milliseconds(500));
+    EXPECT_EQ(names_in(dir_), std::vector<std::string>{"v.mp4"}) << "signal " << signal_number;
+    std::ifstream in(out("v.mp4"));
+    std::string content;
+    std::getline(in, content);
+    EXPECT_EQ(content, "the old video");
+  }
 }
 
 TEST_F(RecordCommand, HelpListsTheOptions) {

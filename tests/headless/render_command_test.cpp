@@ -1,6 +1,7 @@
 // marionette render, demo, and the no-display fallback, run as a user would.
 #include <gtest/gtest.h>
 
+#include "environment_skip.hpp"
 #include "marionette/media/image.hpp"
 #include "marionette/media/video_encoder.hpp"
 #include "run_command.hpp"
@@ -86,7 +87,7 @@ TEST_F(RenderCommand, UnwritableOutputIsAFailure) {
 }
 
 TEST_F(RenderCommand, DemoCommandWritesTheHighlightVideo) {
-  if (!marionette::program_on_path("ffmpeg")) GTEST_SKIP() << "ffmpeg not installed";
+  if (!marionette::program_on_path("ffmpeg")) MARIONETTE_SKIP() << "ffmpeg not installed";
   const auto r = run_command(marionette_exe() + " demo --size 160x120 --out " + out("demo.mp4"));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(r.out, "marionette: demo video written to " + out("demo.mp4") + " (160x120, from " +
@@ -95,7 +96,7 @@ TEST_F(RenderCommand, DemoCommandWritesTheHighlightVideo) {
 }
 
 TEST_F(RenderCommand, WithoutADisplayTheDefaultSaysSoAndRecordsTheDemo) {
-  if (!marionette::program_on_path("ffmpeg")) GTEST_SKIP() << "ffmpeg not installed";
+  if (!marionette::program_on_path("ffmpeg")) MARIONETTE_SKIP() << "ffmpeg not installed";
   const auto r = run_command("env -u DISPLAY TMPDIR=" + dir_ + " " + marionette_exe());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(

@@ -1,4 +1,6 @@
 // The IK step allocates nothing after its first call: counted by replacing global operator new.
+// On each path of the step: several pins with the centre of mass, one pin alone, and joints held
+// at their limits.
 #include <gtest/gtest.h>
 
 #include <atomic>
@@ -48,6 +50,47 @@ TEST(DlsAllocation, StepAllocatesNothingAfterWarmUp) {
     }
     EXPECT_EQ(g_allocations.load() - before, 0) << file;
   }
+}
+
+TEST(DlsAllocation, OnePinAllocatesNothingAfterWarmUp) {
+  for (const char* file : {"arm2.model", "chain10.model", "hand.model", "humanoid.model"}) {
+    const Model m = test::load_bundled(file);
+    const Skeleton& s = m.skeleton;
+    DlsSolver solver(s);
+    solver.constraints().pins.push_back({s.link_count() - 1, {0, 0, 0}, {0.2, 0.1, 0.6}});
+    Pose pose(s);
+    solver.step(pose);
+    const long before = g_allocations.load();
+    for (int i = 0; i < 100; ++i) {
+      solver.constraints().pins[0].target.y += 0.005;
+      solver.step(pose);
+    }
+    EXPECT_EQ(g_allocations.load() - before, 0) << file;
+  }
+}
+
+TEST(DlsAllocation, JointsAtTheirLimitsAllocateNothingAfterWarmUp) {
+  // the humanoid's hand pulled far out of reach: its arm's joints run into their limits and are
+  // held there while the others move
+  const Model m = test::load_bundled("humanoid.model");
+  const Skeleton& s = m.skeleton;
+  DlsSolver solver(s);
+  const int tip = s.link_count() - 1;
+  const Vec3 far = Vec3(5.0, -5.0, 5.0) * s.characteristic_length();
+  solver.constraints().pins.push_back({tip, {0, 0, 0}, far});
+  Pose pose(s);
+  for (int i = 0; i < 3; ++i) solver.step(pose);
+  const long before = g_allocations.load();
+  for (int i = 0; i < 200; ++i) {
+    solver.constraints().pins[0].target.z += 0.01;
+    solver.step(pose);
+  }
+  EXPECT_EQ(g_allocations.load() - before, 0);
+  int at_limit = 0;
+  for (int k = 0; k < s.dof_count(); ++k)
+    at_limit +=
+        s.has_limits(k) && (pose.q[k] <= s.lower(k) + 1e-9 || pose.q[k] >= s.upper(k) - 1e-9);
+  EXPECT_GT(at_limit, 0) << "no joint reached a limit: the limit path was not taken";
 }
 
 }  // namespace

@@ -332,8 +332,9 @@ TEST(Dls, RestartsFindWhatOneAttemptMisses) {
   }
 }
 
-TEST(Dls, StepDoesNotAllocateAfterWarmUp) {
-  // checked by the allocation-counting test binary (dls_alloc_test.cpp); here: same answer twice
+TEST(Dls, TwoSolversGiveTheSameSteps) {
+  // deterministic: the same steps from the same start (allocations are counted by
+  // dls_alloc_test.cpp, its own binary)
   const Model m = test::load_bundled("chain10.model");
   DlsSolver a(m.skeleton), b(m.skeleton);
   const Pin pin{m.skeleton.find_link("link10"), {0, 0, 0.2}, {0.5, 0, 1.5}};

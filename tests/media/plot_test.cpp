@@ -6,6 +6,7 @@
 #include <fstream>
 #include <string>
 
+#include "environment_skip.hpp"
 #include "run_command.hpp"
 
 namespace marionette::media::plot {
@@ -46,7 +47,7 @@ TEST(Plot, LinesCoverTheirEndsAndNothingFarAway) {
 }
 
 TEST(Plot, TextDrawsGlyphsOfTheReportedWidth) {
-  if (!png_supported()) GTEST_SKIP() << "built without stb";
+  if (!png_supported()) MARIONETTE_SKIP() << "built without stb";
   Canvas c(200, 40, kWhite);
   c.text(10, 10, "IK 42", kRed, 2);
   const int w = Canvas::text_width("IK 42", 2);
@@ -91,7 +92,7 @@ TEST(Plot, WritesAPng) {
   if (!png_supported()) {
     EXPECT_FALSE(c.write_png(path, error));
     EXPECT_NE(error.find("libstb-dev"), std::string::npos);
-    return;
+    MARIONETTE_SKIP() << "built without stb: only the refusal was checked";
   }
   ASSERT_TRUE(c.write_png(path, error)) << error;
   std::ifstream f(path, std::ios::binary);

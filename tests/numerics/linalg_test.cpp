@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -180,6 +181,100 @@ TEST(Ldlt, SingularIndefiniteAndNonFiniteAreReported) {
     EXPECT_FALSE(ldlt_solve_3x3(a, b));
     EXPECT_EQ(b[0], 1.0);  // unchanged
   }
+}
+
+// ---- badly scaled rows: the singularity test is relative to each row's own scale
+
+// A random n x n system with row i scaled by 10^e_i, e_i in [-20, 20]: well conditioned once its
+// rows are scaled back (the LU's contract), so it must solve.
+Matrix row_scaled_random(int n, std::mt19937& rng) {
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::uniform_int_distribution<int> e(-20, 20);
+  Matrix a(n, n);
+  for (int i = 0; i < n; ++i) {
+    const double scale = std::pow(10.0, e(rng));
+    for (int j = 0; j < n; ++j) a(i, j) = u(rng) * scale;
+    a(i, i) += 3.0 * scale;  // diagonally dominant within the row: well conditioned
+  }
+  return a;
+}
+
+TEST(Lu, PerfectlyConditionedButBadlyScaledDiagonalSolves) {
+  // diag(1e20, 1): condition 1e20 as a matrix, 1 once each row is divided by its scale
+  Matrix a(2, 2);
+  a(0, 0) = 1e20;
+  a(1, 1) = 1.0;
+  std::vector<double> x;
+  ASSERT_TRUE(solve_linear(a, {3e20, 4.0}, x));
+  EXPECT_DOUBLE_EQ(x[0], 3.0);
+  EXPECT_DOUBLE_EQ(x[1], 4.0);
+  // the written-out 3 x 3 and the symmetric LDL^T say the same of diag(1e20, 1, 1)
+  double a3[9] = {1e20, 0, 0, 0, 1, 0, 0, 0, 1}, b3[3] = {2e20, 5, 6};
+  ASSERT_TRUE(lu_solve_3x3(a3, b3));
+  EXPECT_DOUBLE_EQ(b3[0], 2.0);
+  EXPECT_DOUBLE_EQ(b3[2], 6.0);
+  const double packed[6] = {1e20, 0, 0, 1, 0, 1};
+  double y[3] = {1e20, 7, 8};
+  ASSERT_TRUE(ldlt_solve_3x3(packed, y));
+  EXPECT_DOUBLE_EQ(y[0], 1.0);
+  EXPECT_DOUBLE_EQ(y[1], 7.0);
+  // and the other way round: a tiny row
+  Matrix tiny = Matrix::identity(4);
+  tiny(3, 3) = 1e-30;
+  ASSERT_TRUE(solve_linear(tiny, {1, 1, 1, 1e-30}, x));
+  EXPECT_DOUBLE_EQ(x[3], 1.0);
+}
+
+TEST(Lu, BadlyScaledRowsSolveAsEigenDoes) {
+  // against Eigen's partial-pivoting LU, an independent implementation, on every size path
+  // (the written-out 1..6 and the run-time one)
+  std::mt19937 rng(23);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int n : {1, 2, 3, 4, 5, 6, 7, 12}) {
+    for (int trial = 0; trial < 50; ++trial) {
+      const Matrix a = row_scaled_random(n, rng);
+      std::vector<double> x_true(static_cast<std::size_t>(n));
+      for (double& v : x_true) v = u(rng);
+      const std::vector<double> b = multiply(a, x_true);
+      Eigen::MatrixXd ea(n, n);
+      Eigen::VectorXd eb(n);
+      for (int i = 0; i < n; ++i) {
+        eb(i) = b[i];
+        for (int j = 0; j < n; ++j) ea(i, j) = a(i, j);
+      }
+      const Eigen::VectorXd expected = ea.partialPivLu().solve(eb);
+      std::vector<double> x;
+      ASSERT_TRUE(solve_linear(a, b, x)) << "n " << n << " trial " << trial;
+      for (int i = 0; i < n; ++i) {
+        EXPECT_NEAR(x[i], expected(i), 1e-12) << "n " << n << " trial " << trial;
+        EXPECT_NEAR(x[i], x_true[i], 1e-10) << "n " << n << " trial " << trial;
+      }
+    }
+  }
+}
+
+TEST(Lu, DependentRowsOfDifferentScalesAreSingular) {
+  // row 2 = 1e20 (row 0 + row 1), row 3 = 1e-20 row 0: rank 2 whatever the scales
+  Matrix a(4, 4);
+  const double r0[4] = {1, 2, 3, 4}, r1[4] = {-2, 1, 0.5, 3};
+  for (int j = 0; j < 4; ++j) {
+    a(0, j) = r0[j];
+    a(1, j) = r1[j];
+    a(2, j) = 1e20 * (r0[j] + r1[j]);
+    a(3, j) = 1e-20 * r0[j];
+  }
+  EXPECT_FALSE(lu_factor(a).ok);
+  double a3[9] = {1, 2, 3, 1e20, 2e20, 3e20, 0, 1, 1}, b3[3] = {1, 1, 1};
+  EXPECT_FALSE(lu_solve_3x3(a3, b3));
+  // a rank-one symmetric matrix scaled unevenly
+  const double s = 1e10;
+  const double packed[6] = {s * s, s, s, 1, 1, 1};  // (s, 1, 1)^T (s, 1, 1)
+  double y[3] = {1, 2, 3};
+  EXPECT_FALSE(ldlt_solve_3x3(packed, y));
+  // a zero row is singular at any scale
+  Matrix z = Matrix::identity(3);
+  z(1, 1) = 0.0;
+  EXPECT_FALSE(lu_factor(z).ok);
 }
 
 TEST(Matrix, MultiplyAndTranspose) {

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Dense>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -87,6 +88,54 @@ TEST(Svd, RandomMatricesReconstructWideAndTall) {
       EXPECT_TRUE(svd(a.data(), shape[0], shape[1], d));
       EXPECT_EQ(d.k, std::min(shape[0], shape[1]));
       expect_valid(a, d, (std::to_string(shape[0]) + "x" + std::to_string(shape[1])).c_str());
+    }
+}
+
+// The matrix as Eigen holds it.
+Eigen::MatrixXd to_eigen(const std::vector<double>& a, int rows, int cols) {
+  Eigen::MatrixXd m(rows, cols);
+  for (int i = 0; i < rows; ++i)
+    for (int j = 0; j < cols; ++j) m(i, j) = a[static_cast<std::size_t>(i) * cols + j];
+  return m;
+}
+
+TEST(Svd, AgreesWithEigensJacobiSvd) {
+  // Eigen's two-sided Jacobi SVD, an independent implementation: the same singular values, and
+  // the same singular subspaces (columns equal up to sign where the singular values are distinct:
+  // |u_ours . u_eigen| = 1), on tall, wide, square, rank-deficient and badly scaled matrices
+  std::mt19937 rng(31);
+  const int shapes[][2] = {{3, 7}, {7, 3}, {6, 6}, {9, 24}, {24, 9}, {1, 4}, {4, 1}};
+  for (const auto& shape : shapes)
+    for (int trial = 0; trial < 6; ++trial) {
+      const int m = shape[0], n = shape[1];
+      std::vector<double> a = random_matrix(m, n, rng);
+      if (trial % 3 == 1 && m > 1)  // rank deficient: the last row a sum of the first two
+        for (int j = 0; j < n; ++j) a[(m - 1) * n + j] = a[j] + (m > 2 ? a[n + j] : 0.0);
+      if (trial % 3 == 2)  // columns of scales 1e-6 .. 1e6
+        for (int i = 0; i < m; ++i)
+          for (int j = 0; j < n; ++j)
+            a[i * n + j] *= std::pow(10.0, 6.0 - 12.0 * j / std::max(1, n - 1));
+      Svd d;
+      ASSERT_TRUE(svd(a.data(), m, n, d));
+      const Eigen::JacobiSVD<Eigen::MatrixXd> e(to_eigen(a, m, n),
+                                                Eigen::ComputeThinU | Eigen::ComputeThinV);
+      const Eigen::VectorXd& es = e.singularValues();
+      ASSERT_EQ(es.size(), d.k);
+      const std::string what =
+          std::to_string(m) + "x" + std::to_string(n) + " trial " + std::to_string(trial);
+      for (int l = 0; l < d.k; ++l) EXPECT_NEAR(d.s[l], es(l), 1e-12 * es(0)) << what << " s" << l;
+      for (int l = 0; l < d.k; ++l) {
+        // distinct and well above rounding: the singular vectors are determined up to sign
+        const double gap =
+            std::min(l > 0 ? es(l - 1) - es(l) : es(0), l + 1 < d.k ? es(l) - es(l + 1) : es(l));
+        if (gap < 1e-6 * es(0) || es(l) < 1e-6 * es(0)) continue;
+        double uu = 0.0, vv = 0.0;
+        for (int i = 0; i < m; ++i) uu += d.u[i * d.k + l] * e.matrixU()(i, l);
+        for (int j = 0; j < n; ++j) vv += d.v[j * d.k + l] * e.matrixV()(j, l);
+        EXPECT_NEAR(std::abs(uu), 1.0, 1e-9) << what << " u" << l;
+        EXPECT_NEAR(std::abs(vv), 1.0, 1e-9) << what << " v" << l;
+        EXPECT_GT(uu * vv, 0.0) << what << ": u and v flipped apart " << l;
+      }
     }
 }
 

@@ -2,7 +2,10 @@
 // hang, leak or broken contract that a fuzz target once found, see fuzz/run.sh) and every seed of
 // the target's corpus is fed through the target's checks (fuzz/fuzz_checks.hpp), which must hold.
 // This runs with any compiler; the sanitizer build (./dev test) catches what the sanitizers did.
+// Every target has its folder of findings: a missing or empty one fails (it would pass with
+// nothing checked).
 #include <gtest/gtest.h>
+#include <sys/resource.h>
 
 #include <algorithm>
 #include <filesystem>
@@ -16,6 +19,10 @@ namespace marionette {
 namespace {
 
 namespace fs = std::filesystem;
+
+// The peak memory of one target's replay, KB: the deep BVH chain took 800 MB when the exporter
+// recursed with an indentation per level (quadratic output), 34 MB since.
+constexpr long kMaxReplayPeakRssKb = 400L * 1024;
 
 // Regular files under `dir` (none if it does not exist), sorted.
 std::vector<fs::path> files_under(const fs::path& dir) {
@@ -61,7 +68,14 @@ class FuzzRegressions : public ::testing::TestWithParam<std::string> {
 };
 
 TEST_P(FuzzRegressions, EveryFindingKeepsTheContract) {
-  expect_contract(target(), files_under(fs::path(test::test_data_dir()) / "fuzz" / GetParam()));
+  const fs::path folder = fs::path(test::test_data_dir()) / "fuzz" / GetParam();
+  const std::vector<fs::path> findings = files_under(folder);
+  ASSERT_FALSE(findings.empty()) << "no regression inputs in " << folder.string()
+                                 << " (every target keeps at least one)";
+  expect_contract(target(), findings);
+  struct rusage usage;
+  ASSERT_EQ(getrusage(RUSAGE_SELF, &usage), 0);
+  EXPECT_LT(usage.ru_maxrss, kMaxReplayPeakRssKb) << GetParam();
 }
 
 TEST_P(FuzzRegressions, EverySeedKeepsTheContract) {

@@ -11,6 +11,7 @@
 #include <cstdlib>
 #include <string>
 
+#include "environment_skip.hpp"
 #include "run_command.hpp"
 
 #if defined(__has_feature)
@@ -48,7 +49,7 @@ TEST(LeakSanitizer, FindsALeak) {
   std::free(reinterpret_cast<void*>(g_hidden ^ kScramble));  // not a leak at exit after all
   g_hidden = 0;
 #else
-  GTEST_SKIP() << "built without AddressSanitizer";
+  MARIONETTE_SKIP() << "built without AddressSanitizer";
 #endif
 }
 
@@ -72,7 +73,7 @@ TEST(LeakSanitizer, DoesNotInterceptTlsGetAddr) {
     EXPECT_EQ(flags.substr(flags.find(flag) + flag.size(), 6), "false)");
   }
 #else
-  GTEST_SKIP() << "built without AddressSanitizer";
+  MARIONETTE_SKIP() << "built without AddressSanitizer";
 #endif
 }
 

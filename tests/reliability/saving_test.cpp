@@ -1,9 +1,10 @@
-// Saving never loses work: every writer that exists (save_model_file, save_clip_file,
-// save_bvh_file, `marionette export-bvh --out`, and the PNG frame of `marionette render --out`)
-// goes through write_file_atomic (a temporary beside the file, then a rename), so a full disk or an
-// unwritable path gives one line and leaves the old file whole, with no temporary behind. (The
-// videos of `marionette record` and `marionette demo` are written by ffmpeg under a temporary name
-// and renamed the same way; tests/headless/record_command_test.cpp checks them.)
+// Saving never loses work: every writer goes through one atomic writer (file_io.hpp's AtomicFile: a
+// temporary beside the file, every write checked, fsync, rename), so a full disk or an unwritable
+// path gives one line and leaves the old file whole, with no temporary behind; what is at the path
+// and is not a regular file (a directory, FIFO, socket, device) is refused, not replaced; a
+// symbolic link is written through; the old file's permissions are kept. Here the library's
+// writers (save_model_file, save_clip_file, save_bvh_file, PNGs); saving_commands_test.cpp runs
+// every command that writes a file.
 //
 // A full disk is simulated with the file size limit (RLIMIT_FSIZE: write() fails with EFBIG once
 // the temporary reaches the limit; SIGXFSZ ignored so write() returns the error), which works for
@@ -11,6 +12,10 @@
 // missing directory, or onto a directory.
 #include <gtest/gtest.h>
 #include <sys/resource.h>
+#include <sys/socket.h>
+#include <sys/stat.h>
+#include <sys/un.h>
+#include <unistd.h>
 
 #include <csignal>
 #include <filesystem>
@@ -22,6 +27,7 @@
 #include "marionette/formats/file_io.hpp"
 #include "marionette/formats/model_file.hpp"
 #include "marionette/kinematics/pose.hpp"
+#include "marionette/media/image.hpp"
 #include "run_command.hpp"
 #include "test_models.hpp"
 
@@ -30,8 +36,6 @@ namespace {
 
 // The file size limit that stands for a full disk, bytes (every new content here is larger).
 constexpr rlim_t kFullDiskBytes = 100;
-// The shell's `ulimit -f` for the same, in its 512-byte blocks.
-constexpr int kFullDiskBlocks = 1;
 
 std::string slurp(const std::string& path) {
   const Result<std::string> text = read_file(path);
@@ -84,6 +88,13 @@ std::vector<Writer> writers() {
        [](const std::string& path) {
          return save_bvh_file(test::load_bundled("arm2.model").skeleton, arm_clip(), path);
        }},
+      {"write_png",
+       [](const std::string& path) {
+         media::Image image(64, 64);
+         for (std::size_t i = 0; i < image.rgb.size(); ++i)
+           image.rgb[i] = static_cast<std::uint8_t>(i * 37);  // noise: no tiny compressed file
+         return media::write_png(image, path);
+       }},
   };
 }
 
@@ -114,9 +125,14 @@ TEST_P(Saving, WritesAndReplaces) {
   ASSERT_TRUE(GetParam().save(path_).ok());
   EXPECT_NE(slurp(path_), old_);
   EXPECT_EQ(names_in(dir_), std::vector<std::string>{"work.file"});
-  EXPECT_EQ(std::filesystem::status(path_).permissions() & std::filesystem::perms::all,
-            std::filesystem::perms::owner_read | std::filesystem::perms::owner_write |
-                std::filesystem::perms::group_read | std::filesystem::perms::others_read);
+  // a new file gets what any program's would: 0666 less the umask
+  const mode_t mask = ::umask(0);
+  ::umask(mask);
+  const std::string fresh = dir_ + "/fresh.file";
+  ASSERT_TRUE(GetParam().save(fresh).ok());
+  EXPECT_EQ(static_cast<mode_t>(std::filesystem::status(fresh).permissions() &
+                                std::filesystem::perms::all),
+            0666 & ~mask);
 }
 
 TEST_P(Saving, AFullDiskKeepsTheOldFile) {
@@ -147,98 +163,70 @@ TEST_P(Saving, ADirectoryIsNotReplaced) {
   std::filesystem::create_directory(sub);
   const Result<void> r = GetParam().save(sub);
   ASSERT_FALSE(r.ok());
-  EXPECT_EQ(r.error(), sub + ": cannot replace (Is a directory)");
+  EXPECT_EQ(r.error(), sub + ": not a regular file (a directory), not replaced");
   EXPECT_TRUE(std::filesystem::is_directory(sub));
+  EXPECT_TRUE(std::filesystem::is_empty(sub));
   std::filesystem::remove(sub);
   expect_old_file_kept();
 }
 
+TEST_P(Saving, AFifoOrSocketIsNotReplaced) {
+  const std::string fifo = dir_ + "/pipe", socket_path = dir_ + "/socket";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  const int sock = ::socket(AF_UNIX, SOCK_STREAM, 0);
+  sockaddr_un address{};
+  address.sun_family = AF_UNIX;
+  std::snprintf(address.sun_path, sizeof address.sun_path, "%s", socket_path.c_str());
+  ASSERT_EQ(::bind(sock, reinterpret_cast<const sockaddr*>(&address), sizeof address), 0);
+  for (const auto& [path, kind] :
+       {std::pair<std::string, std::string>{fifo, "a FIFO"}, {socket_path, "a socket"}}) {
+    const Result<void> r = GetParam().save(path);
+    ASSERT_FALSE(r.ok()) << path;
+    EXPECT_EQ(r.error(), path + ": not a regular file (" + kind + "), not replaced");
+  }
+  EXPECT_TRUE(std::filesystem::is_fifo(fifo));
+  EXPECT_TRUE(std::filesystem::is_socket(socket_path));
+  ::close(sock);
+  std::filesystem::remove(fifo);
+  std::filesystem::remove(socket_path);
+  expect_old_file_kept();
+}
+
+TEST_P(Saving, ALinkToADeviceIsRefusedAndTheLinkStays) {
+  // render --out /dev/null, run as root, once replaced the device node: a link to /dev/full here
+  const std::string link = dir_ + "/full";
+  std::filesystem::create_symlink("/dev/full", link);
+  const Result<void> r = GetParam().save(link);
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.error(), link + ": not a regular file (a character device), not replaced");
+  EXPECT_TRUE(std::filesystem::is_symlink(link));
+  EXPECT_TRUE(std::filesystem::is_character_file("/dev/full"));
+  std::filesystem::remove(link);
+  expect_old_file_kept();
+}
+
+TEST_P(Saving, ASymbolicLinkIsWrittenThroughAndThePermissionsKept) {
+  // work.file is the link's target; its owner-only permissions survive the save
+  std::filesystem::permissions(
+      path_, std::filesystem::perms::owner_read | std::filesystem::perms::owner_write);
+  const std::string link = dir_ + "/link";
+  std::filesystem::create_symlink("work.file", link);
+  ASSERT_TRUE(GetParam().save(link).ok());
+  EXPECT_TRUE(std::filesystem::is_symlink(link));
+  EXPECT_NE(slurp(path_), old_);
+  EXPECT_EQ(std::filesystem::status(path_).permissions() & std::filesystem::perms::all,
+            std::filesystem::perms::owner_read | std::filesystem::perms::owner_write);
+  EXPECT_EQ(names_in(dir_), (std::vector<std::string>{"link", "work.file"}));
+  // a link to a file not there yet makes the file
+  const std::string dangling = dir_ + "/to-new";
+  std::filesystem::create_symlink("new.file", dangling);
+  ASSERT_TRUE(GetParam().save(dangling).ok());
+  EXPECT_TRUE(std::filesystem::is_symlink(dangling));
+  EXPECT_TRUE(std::filesystem::is_regular_file(dir_ + "/new.file"));
+}
+
 INSTANTIATE_TEST_SUITE_P(Writers, Saving, ::testing::ValuesIn(writers()),
                          [](const ::testing::TestParamInfo<Writer>& info) {
-                           return info.param.name;
-                         });
-
-// ---- the commands that write files, run as a user would
-
-// A command line that writes OUT; its inputs live outside the output's directory.
-struct CommandWriter {
-  std::string name;
-  std::string (*command)(const std::string& inputs, const std::string& out);
-  int exit_on_failure;  // the command's documented status when it cannot write
-  std::string prefix;   // of its error line
-  bool needs_headless;
-};
-
-std::vector<CommandWriter> command_writers() {
-  return {
-      {"export_bvh",
-       [](const std::string& inputs, const std::string& out) {
-         return test::marionette_exe() + " export-bvh --model " + test::models_dir() +
-                "/arm2.model --clip " + inputs + "/arm.clip --out " + out;
-       },
-       2, "marionette export-bvh: ", false},
-      {"render_png",
-       [](const std::string&, const std::string& out) {
-         return test::marionette_exe() + " render --model " + test::models_dir() +
-                "/arm2.model --size 320x240 --out " + out;
-       },
-       1, "marionette render: ", true},
-  };
-}
-
-void PrintTo(const CommandWriter& w, std::ostream* out) {
-  *out << w.name;
-}
-
-class SavingCommands : public ::testing::TestWithParam<CommandWriter> {
- protected:
-  void SetUp() override {
-#ifndef MARIONETTE_HAVE_HEADLESS
-    if (GetParam().needs_headless) GTEST_SKIP() << "built without the headless renderer";
-#endif
-    inputs_ = test::make_temp_dir("saving-in");
-    ASSERT_TRUE(save_clip_file(arm_clip(), inputs_ + "/arm.clip").ok());
-    dir_ = test::make_temp_dir("saving-out");
-    path_ = dir_ + "/work.out";
-    ASSERT_TRUE(write_file_atomic(path_, "the old work, which must survive\n").ok());
-  }
-  void TearDown() override {
-    if (!dir_.empty()) std::filesystem::remove_all(dir_);
-    if (!inputs_.empty()) std::filesystem::remove_all(inputs_);
-  }
-
-  // runs the command writing `out` under a shell prefix; checks one error line, then the old file
-  void expect_refused(const std::string& shell_prefix, const std::string& out,
-                      const std::string& reason) {
-    const test::CommandResult r =
-        test::run_command(shell_prefix + GetParam().command(inputs_, out));
-    EXPECT_EQ(r.exit_code, GetParam().exit_on_failure) << r.err;
-    EXPECT_EQ(r.err, GetParam().prefix + out + ": " + reason + "\n");
-    EXPECT_EQ(slurp(path_), "the old work, which must survive\n");
-    EXPECT_EQ(names_in(dir_), std::vector<std::string>{"work.out"});
-  }
-
-  std::string inputs_, dir_, path_;
-};
-
-TEST_P(SavingCommands, WritesAndReplaces) {
-  const test::CommandResult r = test::run_command(GetParam().command(inputs_, path_));
-  ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_NE(slurp(path_), "the old work, which must survive\n");
-  EXPECT_EQ(names_in(dir_), std::vector<std::string>{"work.out"});
-}
-
-TEST_P(SavingCommands, AFullDiskKeepsTheOldFile) {
-  expect_refused("trap '' XFSZ; ulimit -f " + std::to_string(kFullDiskBlocks) + "; ", path_,
-                 "write failed (File too large)");
-}
-
-TEST_P(SavingCommands, AnUnwritablePathKeepsTheOldFile) {
-  expect_refused("", path_ + "/child", "cannot write (Not a directory)");
-}
-
-INSTANTIATE_TEST_SUITE_P(Commands, SavingCommands, ::testing::ValuesIn(command_writers()),
-                         [](const ::testing::TestParamInfo<CommandWriter>& info) {
                            return info.param.name;
                          });
 

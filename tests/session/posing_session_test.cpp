@@ -4,7 +4,7 @@
 
 #include <fstream>
 
-#include "json_reader.hpp"
+#include "json.hpp"
 #include "marionette/motion/clip.hpp"
 #include "marionette/view/picking.hpp"
 #include "run_command.hpp"
@@ -279,15 +279,15 @@ TEST(PosingSession, StateJsonHoldsModeModelPinsAndQ) {
   j.end_object();
   const auto doc = test::parse_json(j.str());
   ASSERT_TRUE(doc.has_value()) << j.str();
-  EXPECT_EQ((*doc)["mode"].string, "ik");
-  EXPECT_EQ((*doc)["model"].string, "chain10");
-  EXPECT_EQ((*doc)["q"].numbers().size(), 10u);
-  ASSERT_EQ((*doc)["pins"].size(), 1u);
-  EXPECT_EQ((*doc)["pins"][0]["link"].string, "link10");
-  EXPECT_EQ((*doc)["pins"][0]["target"].numbers().size(), 3u);
-  EXPECT_EQ((*doc)["pins"][0]["reached"].numbers().size(), 3u);
-  EXPECT_EQ((*doc)["camera"]["distance"].number, f.session.camera().distance);
-  EXPECT_EQ((*doc)["viewport"].numbers(), (std::vector<double>{800, 600}));
+  EXPECT_EQ(doc->at("mode").get<std::string>(), "ik");
+  EXPECT_EQ(doc->at("model").get<std::string>(), "chain10");
+  EXPECT_EQ(doc->at("q").get<std::vector<double>>().size(), 10u);
+  ASSERT_EQ(doc->at("pins").size(), 1u);
+  EXPECT_EQ(doc->at("pins").at(0).at("link").get<std::string>(), "link10");
+  EXPECT_EQ(doc->at("pins").at(0).at("target").get<std::vector<double>>().size(), 3u);
+  EXPECT_EQ(doc->at("pins").at(0).at("reached").get<std::vector<double>>().size(), 3u);
+  EXPECT_EQ(doc->at("camera").at("distance").get<double>(), f.session.camera().distance);
+  EXPECT_EQ(doc->at("viewport").get<std::vector<double>>(), (std::vector<double>{800, 600}));
 }
 
 }  // namespace
