@@ -50,8 +50,6 @@ double Matrix::max_abs() const {
 
 namespace {
 
-// The LU kernels, written once: with kN > 0 the size is a compile-time constant and the compiler
-// unrolls the loops (the IK step's systems are mostly 3 x 3 to 6 x 6); kN = 0 takes n at run time.
 // The row scales of the singularity test: on the stack for the fixed sizes, else a buffer kept
 // per thread, so a factorisation allocates only when it meets a larger n than before.
 template <int kN>
@@ -68,6 +66,8 @@ struct RowScales<0> {
   }
 };
 
+// The LU kernels, written once: with kN > 0 the size is a compile-time constant and the compiler
+// unrolls the loops (the IK step's systems are mostly 3 x 3 to 6 x 6); kN = 0 takes n at run time.
 template <int kN>
 bool lu_factor_impl(double* a, int runtime_n, int* pivots) {
   const int n = kN > 0 ? kN : runtime_n;
@@ -132,57 +132,6 @@ void lu_solve_impl(const double* lu, int runtime_n, const int* pivots, double* b
 }
 
 }  // namespace
-
-bool lu_solve_3x3(double* a, double* b) {
-  // the same steps as lu_factor + lu_solve for n = 3, written out (the IK step's one-pin system)
-  double s[3];
-  for (int i = 0; i < 3; ++i) {
-    s[i] = std::max({std::abs(a[3 * i]), std::abs(a[3 * i + 1]), std::abs(a[3 * i + 2])});
-    if (!(s[i] > 0.0) || !std::isfinite(s[i])) return false;
-  }
-  double* r0 = a;
-  double* r1 = a + 3;
-  double* r2 = a + 6;
-  double s0 = s[0], s1 = s[1], s2 = s[2];  // each row's scale, swapped with it
-  double b0 = b[0], b1 = b[1], b2 = b[2];
-  // column 0: pivot, then eliminate rows 1 and 2
-  if (std::abs(r1[0]) > std::abs(r0[0]) && std::abs(r1[0]) >= std::abs(r2[0])) {
-    std::swap(r0, r1);
-    std::swap(b0, b1);
-    std::swap(s0, s1);
-  } else if (std::abs(r2[0]) > std::abs(r0[0])) {
-    std::swap(r0, r2);
-    std::swap(b0, b2);
-    std::swap(s0, s2);
-  }
-  if (!(std::abs(r0[0]) > kSingularPivotRelative * s0)) return false;
-  const double inv0 = 1.0 / r0[0];
-  const double l1 = r1[0] * inv0, l2 = r2[0] * inv0;
-  double a11 = r1[1] - l1 * r0[1], a12 = r1[2] - l1 * r0[2];
-  double a21 = r2[1] - l2 * r0[1], a22 = r2[2] - l2 * r0[2];
-  b1 -= l1 * b0;
-  b2 -= l2 * b0;
-  // column 1
-  if (std::abs(a21) > std::abs(a11)) {
-    std::swap(a11, a21);
-    std::swap(a12, a22);
-    std::swap(b1, b2);
-    std::swap(s1, s2);
-  }
-  if (!(std::abs(a11) > kSingularPivotRelative * s1)) return false;
-  const double inv1 = 1.0 / a11;
-  const double l = a21 * inv1;
-  a22 -= l * a12;
-  b2 -= l * b1;
-  if (!(std::abs(a22) > kSingularPivotRelative * s2)) return false;
-  // back-substitution
-  const double x2 = b2 / a22;
-  const double x1 = (b1 - a12 * x2) * inv1;
-  b[0] = (b0 - r0[1] * x1 - r0[2] * x2) * inv0;
-  b[1] = x1;
-  b[2] = x2;
-  return true;
-}
 
 bool lu_factor(double* a, int n, int* pivots) {
   switch (n) {

@@ -109,31 +109,6 @@ TEST(Lu, NonFiniteInputIsSingular) {
   EXPECT_FALSE(lu_factor(a).ok);
 }
 
-TEST(Lu, WrittenOutThreeByThreeMatchesTheGeneralOne) {
-  // random systems, systems whose pivots need every row exchange, and singular ones
-  std::mt19937 rng(9);
-  std::uniform_real_distribution<double> u(-1.0, 1.0);
-  for (int trial = 0; trial < 2000; ++trial) {
-    Matrix a(3, 3);
-    for (int i = 0; i < 9; ++i) a(i / 3, i % 3) = u(rng);
-    if (trial % 7 == 0) a(0, 0) = 0.0;  // needs a pivot
-    if (trial % 11 == 0)
-      for (int j = 0; j < 3; ++j) a(2, j) = a(0, j) + a(1, j);  // singular
-    const std::vector<double> b = {u(rng), u(rng), u(rng)};
-    std::vector<double> general;
-    const bool general_ok = solve_linear(a, b, general);
-    Matrix work = a;
-    std::vector<double> x = b;
-    const bool ok = lu_solve_3x3(work.data(), x.data());
-    ASSERT_EQ(ok, general_ok) << "trial " << trial;
-    if (!ok) continue;
-    for (int i = 0; i < 3; ++i)
-      EXPECT_NEAR(x[i], general[i], 1e-9 * (1 + std::abs(general[i]))) << trial;
-    const std::vector<double> back = multiply(a, x);
-    for (int i = 0; i < 3; ++i) EXPECT_NEAR(back[i], b[i], 1e-9) << trial;
-  }
-}
-
 TEST(Ldlt, SymmetricThreeByThreeMatchesLu) {
   // damped normal systems J J^T + d I of random 3 x 7 Jacobians, some of them rank-deficient
   std::mt19937 rng(17);
@@ -208,9 +183,11 @@ TEST(Lu, PerfectlyConditionedButBadlyScaledDiagonalSolves) {
   ASSERT_TRUE(solve_linear(a, {3e20, 4.0}, x));
   EXPECT_DOUBLE_EQ(x[0], 3.0);
   EXPECT_DOUBLE_EQ(x[1], 4.0);
-  // the written-out 3 x 3 and the symmetric LDL^T say the same of diag(1e20, 1, 1)
+  // the fixed-size 3 x 3 path and the symmetric LDL^T say the same of diag(1e20, 1, 1)
   double a3[9] = {1e20, 0, 0, 0, 1, 0, 0, 0, 1}, b3[3] = {2e20, 5, 6};
-  ASSERT_TRUE(lu_solve_3x3(a3, b3));
+  int pivots[3];
+  ASSERT_TRUE(lu_factor(a3, 3, pivots));
+  lu_solve(a3, 3, pivots, b3);
   EXPECT_DOUBLE_EQ(b3[0], 2.0);
   EXPECT_DOUBLE_EQ(b3[2], 6.0);
   const double packed[6] = {1e20, 0, 0, 1, 0, 1};
@@ -264,8 +241,9 @@ TEST(Lu, DependentRowsOfDifferentScalesAreSingular) {
     a(3, j) = 1e-20 * r0[j];
   }
   EXPECT_FALSE(lu_factor(a).ok);
-  double a3[9] = {1, 2, 3, 1e20, 2e20, 3e20, 0, 1, 1}, b3[3] = {1, 1, 1};
-  EXPECT_FALSE(lu_solve_3x3(a3, b3));
+  double a3[9] = {1, 2, 3, 1e20, 2e20, 3e20, 0, 1, 1};
+  int pivots[3];
+  EXPECT_FALSE(lu_factor(a3, 3, pivots));
   // a rank-one symmetric matrix scaled unevenly
   const double s = 1e10;
   const double packed[6] = {s * s, s, s, 1, 1, 1};  // (s, 1, 1)^T (s, 1, 1)
