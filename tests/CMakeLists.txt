@@ -48,6 +48,7 @@ marionette_add_test(kinematics_tests LABELS kinematics LIBS marionette_kinematic
   kinematics/dls_test.cpp
   kinematics/end_effectors_test.cpp
   kinematics/forward_kinematics_test.cpp
+  kinematics/held_dof_test.cpp
   kinematics/jacobian_test.cpp
   kinematics/limit_locking_test.cpp
   kinematics/skeleton_test.cpp

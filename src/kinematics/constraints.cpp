@@ -57,7 +57,14 @@ void constraint_jacobian(const Skeleton& skeleton, const Pose& pose, const Const
     scratch.rows_z.resize(static_cast<std::size_t>(3 * n));
     com_jacobian(skeleton, pose, scratch, scratch.rows_z.data());
     std::copy_n(scratch.rows_z.data(), 2 * n, jacobian);
+    jacobian += 2 * n;
   }
+  // held DOF: no row can move them
+  if (c.held.empty()) return;
+  double* const first = jacobian - static_cast<std::ptrdiff_t>(c.rows()) * n;
+  for (int r = 0; r < c.rows(); ++r)
+    for (int k = 0; k < n; ++k)
+      if (c.is_held(k)) first[static_cast<std::ptrdiff_t>(r) * n + k] = 0.0;
 }
 
 bool constraint_row_weights(const Constraints& c, double* weights) {

@@ -311,7 +311,7 @@ double DlsSolver::step(Pose& pose) {
   for (int i = 0; i < m; ++i) dp_[i] = error_[i] * dp_scale;
   // the Jacobian; for one pin and unit joint weights its pass also sums the 3 x 3 J J^T
   const double* gram = nullptr;
-  if (one_pin && m <= n && unit_weights_) {
+  if (one_pin && m <= n && unit_weights_ && constraints_.held.empty()) {
     const Pin& pin = constraints_.pins[0];
     point_jacobian(skeleton_, pose, pin.link, pin.p_body, jacobian_.data(), pin_gram_);
     gram = pin_gram_;
@@ -329,7 +329,8 @@ double DlsSolver::step(Pose& pose) {
   // the rest pull's wish, z = g (q_rest - q)
   const bool pull = settings_.rest_pull > 0.0;
   if (pull)
-    for (int k = 0; k < n; ++k) pull_[k] = settings_.rest_pull * (rest_[k] - pose.q[k]);
+    for (int k = 0; k < n; ++k)
+      pull_[k] = constraints_.is_held(k) ? 0.0 : settings_.rest_pull * (rest_[k] - pose.q[k]);
 
   // solve over every DOF; if that crosses a limit, lock those DOF and re-solve for the rest
   const double damping = settings_.damping * damping_scale_;
@@ -448,6 +449,7 @@ void DlsSolver::randomize(std::vector<double>& q) {
   };
   for (int k = 0; k < skeleton_.dof_count(); ++k) {
     const double lo = skeleton_.lower(k), hi = skeleton_.upper(k);
+    if (constraints_.is_held(k)) continue;  // held DOF stay
     if (std::isfinite(lo) && std::isfinite(hi)) {
       q[k] = uniform(lo, hi);
     } else if (skeleton_.dof_is_rotation(k)) {

@@ -54,6 +54,16 @@ struct Constraints {
   std::vector<Pin> pins;
   std::vector<OrientationPin> orientations;
   ComConstraint com;
+  // DOF held still: held[k] != 0 keeps q_k where it is (empty, the default: none held). For a
+  // chain picked out of a bigger body (TRAC-IK's chain_start and chain_end: every DOF outside the
+  // chain held). The Jacobian methods see zero columns for held DOF (constraint_jacobian), dls's
+  // rest pull and restarts leave them, ccd skips a joint with a held DOF, fabrik refuses.
+  std::vector<char> held;
+
+  // Whether DOF k is held (a DOF past the end of `held` is not).
+  bool is_held(int k) const {
+    return static_cast<std::size_t>(k) < held.size() && held[static_cast<std::size_t>(k)] != 0;
+  }
 
   int rows() const {
     return 3 * static_cast<int>(pins.size() + orientations.size()) + (com.enabled ? 2 : 0);
@@ -75,7 +85,8 @@ double orientation_length(const Skeleton& skeleton, const OrientationPin& pin);
 double constraint_errors(const Skeleton& skeleton, const Pose& pose, const Constraints& c,
                          double* errors);
 
-// Writes the rows() x N Jacobian (row-major). Needs forward kinematics done for the pose.
+// Writes the rows() x N Jacobian (row-major), the columns of held DOF zero. Needs forward
+// kinematics done for the pose.
 void constraint_jacobian(const Skeleton& skeleton, const Pose& pose, const Constraints& c,
                          ComScratch& scratch, double* jacobian);
 

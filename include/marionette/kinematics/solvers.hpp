@@ -17,6 +17,8 @@
 // (2) as stiffness: a DOF of weight w takes min_w / w of its own optimal update.
 // (3) by clamping each joint's update, not by the method's own constraint handling.
 // (4) make_solver refuses other skeletons; see fabrik.cpp for exactly which.
+// Held DOF (Constraints::held) stay still in every method but fabrik, which refuses them
+// (unsupported()).
 // "weights" are the per-DOF joint weights; the per-constraint weights of constraints.hpp scale
 // each constraint's rows in the Jacobian methods and its squared distance in ccd (fabrik has one
 // pin, so they do not matter there).

@@ -64,6 +64,10 @@ class CcdSolver final : public Solver {
       const JointType type = skeleton_.joint_type(j);
       if (type == JointType::kFixed) continue;
       const int k = skeleton_.dof_offset(j);
+      // a joint with a held DOF stays as it is (constraints.hpp)
+      bool held = false;
+      for (int d = 0; d < skeleton_.dof_count(j); ++d) held = held || constraints_.is_held(k + d);
+      if (held) continue;
       if (!gather(pose, j)) continue;
       const int count = static_cast<int>(x_.size());
 

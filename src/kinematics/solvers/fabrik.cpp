@@ -42,6 +42,9 @@ class FabrikSolver final : public Solver {
     if (constraints_.pins.size() != 1)
       return "fabrik: needs exactly one pin (" + std::to_string(constraints_.pins.size()) +
              " given)";
+    for (int k = 0; k < skeleton_.dof_count(); ++k)
+      if (constraints_.is_held(k))
+        return "fabrik: cannot hold DOF still (it moves the whole chain to the pin)";
     return {};
   }
 
