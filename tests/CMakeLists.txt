@@ -104,6 +104,7 @@ marionette_add_test(media_tests LABELS media LIBS marionette_media SOURCES
 )
 
 marionette_add_test(cli_tests LABELS cli LIBS marionette_cli SOURCES
+  cli/chain_options_test.cpp
   cli/compare_command_test.cpp
   cli/damping_study_command_test.cpp
   cli/export_bvh_command_test.cpp

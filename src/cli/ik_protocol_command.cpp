@@ -4,8 +4,10 @@
 // configurations within the limits, taking each one's end-effector pose from forward kinematics as
 // the target, and solving from a seed at the middle of the limits; a solve counts when the pose is
 // met within the tolerance inside the time budget. The full pose is three position pins on the
-// last link (its origin and two points kPinSpread away along its x and y axes), so position and
-// orientation are both held.
+// chain's tip link (its origin and two points kPinSpread away along its x and y axes), so position
+// and orientation are both held. The chain is TRAC-IK's chain_start .. chain_end (--base, --tip;
+// chain.hpp): by default from the root to the tip of the chain with the most DOF, and every DOF
+// outside it is held still (at the middle of its limits, in the goals and the solves).
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -15,6 +17,7 @@
 
 #include <unistd.h>
 
+#include "chain.hpp"
 #include "marionette/commandline/cli_values.hpp"
 #include "marionette/commandline/command.hpp"
 #include "marionette/formats/json_writer.hpp"
@@ -81,8 +84,10 @@ int run(const ParsedArgs& args, std::ostream& out, std::ostream& err) {
     seed = static_cast<unsigned>(*n);
   }
 
-  // the end effector: the last link; the seed pose: the middle of every limited range
-  const int tip = s.link_count() - 1;
+  // the chain and its end link; the seed pose: the middle of every limited range
+  Result<Chain> chain = chain_from_args(s, args.get("base"), args.get("tip"), deepest_tip(s));
+  if (!chain) return bad(err, chain.error());
+  const int tip = chain->tip;
   std::vector<double> middle(static_cast<std::size_t>(s.dof_count()), 0.0);
   for (int k = 0; k < s.dof_count(); ++k)
     if (std::isfinite(s.lower(k)) && std::isfinite(s.upper(k)))
@@ -97,6 +102,7 @@ int run(const ParsedArgs& args, std::ostream& out, std::ostream& err) {
   settings.restarts = true;
   settings.max_iterations = 1 << 30;  // the time budget decides
   for (const Vec3& p : points) solver.constraints().pins.push_back({tip, p, Vec3(0.0)});
+  solver.constraints().held = chain->held;
 
   std::mt19937 rng(seed);
   Pose goal(s), pose(s);
@@ -111,7 +117,8 @@ int run(const ParsedArgs& args, std::ostream& out, std::ostream& err) {
     for (int k = 0; k < s.dof_count(); ++k) {
       const double lo = std::isfinite(s.lower(k)) ? s.lower(k) : -kPi;
       const double hi = std::isfinite(s.upper(k)) ? s.upper(k) : kPi;
-      goal.q[k] = std::uniform_real_distribution<double>(lo, hi)(rng);
+      const double drawn = std::uniform_real_distribution<double>(lo, hi)(rng);
+      goal.q[k] = solver.constraints().is_held(k) ? middle[k] : drawn;  // held DOF stay
     }
     forward_kinematics(s, goal);
     for (int p = 0; p < 3; ++p)
@@ -145,6 +152,8 @@ int run(const ParsedArgs& args, std::ostream& out, std::ostream& err) {
   if (args.has("json")) {
     JsonWriter j;
     j.begin_object().key("model").value(s.name()).key("dof").value(s.dof_count());
+    j.key("base").value(s.link(chain->base).name).key("tip").value(s.link(tip).name);
+    j.key("chain_dof").value(chain->dof);
     j.key("samples").value(samples).key("solved").value(solved).key("success_percent").value(rate);
     j.key("mean_us").value(mean_us).key("median_us").value(percentile(times_us, 0.5));
     j.key("p95_us").value(percentile(times_us, 0.95)).key("mean_attempts").value(mean_attempts);
@@ -158,9 +167,10 @@ int run(const ParsedArgs& args, std::ostream& out, std::ostream& err) {
   } else {
     char line[256];
     std::snprintf(line, sizeof line,
-                  "%s (%d DOF): %d/%d solved (%.2f%%), time mean %.0f us, median %.0f us, p95 %.0f "
-                  "us, %.2f attempts on average (tolerance %g m, budget %g ms)\n",
-                  s.name().c_str(), s.dof_count(), solved, samples, rate, mean_us,
+                  "%s (%d DOF from '%s' to '%s'): %d/%d solved (%.2f%%), time mean %.0f us, median "
+                  "%.0f us, p95 %.0f us, %.2f attempts on average (tolerance %g m, budget %g ms)\n",
+                  s.name().c_str(), chain->dof, s.link(chain->base).name.c_str(),
+                  s.link(tip).name.c_str(), solved, samples, rate, mean_us,
                   percentile(times_us, 0.5), percentile(times_us, 0.95), mean_attempts, tolerance,
                   budget_ms);
     out << line;
@@ -171,24 +181,29 @@ int run(const ParsedArgs& args, std::ostream& out, std::ostream& err) {
 }  // namespace
 
 Command ik_protocol_command() {
-  return {
-      "ik-protocol",
-      "TRAC-IK's benchmark on an arm: random reachable poses, success rate and time",
-      "marionette ik-protocol --model ARM.urdf [--samples N] [--budget-ms MS] [--tol T] [--seed S] "
-      "[--json]",
-      "Samples N configurations within the joint limits, takes each one's end-link pose from\n"
-      "forward kinematics as the target (three pins on the last link: full position and\n"
-      "orientation), and solves from the middle of the limits with damped least squares and\n"
-      "random restarts within the time budget. Prints the share solved within the tolerance\n"
-      "and the solve times (TRAC-IK, Beeson and Ames 2015: 10000 samples, 1e-5 m, 5 ms).",
-      {{"model", "FILE", "a robot arm (.urdf or .model)", false, true},
-       {"samples", "N",
-        "random configurations (default 10000, at most " + std::to_string(kMaxSamples) + ")"},
-       {"budget-ms", "MS", "time budget per solve (default 5)"},
-       {"tol", "T", "tolerance per pin in metres (default 1e-5)"},
-       {"seed", "S", "random seed (default 1)"},
-       {"json", "", "print JSON"}},
-      run};
+  return {"ik-protocol",
+          "TRAC-IK's benchmark on an arm: random reachable poses, success rate and time",
+          "marionette ik-protocol --model ARM.urdf [--base LINK] [--tip LINK] [--samples N] "
+          "[--budget-ms MS] [--tol T] [--seed S] [--json]",
+          "Samples N configurations within the joint limits, takes each one's tip-link pose from\n"
+          "forward kinematics as the target (three pins on the tip link: full position and\n"
+          "orientation), and solves from the middle of the limits with damped least squares and\n"
+          "random restarts within the time budget. Prints the share solved within the tolerance\n"
+          "and the solve times (TRAC-IK, Beeson and Ames 2015: 10000 samples, 1e-5 m, 5 ms). The\n"
+          "chain runs from --base down to --tip (TRAC-IK's chain_start and chain_end; default:\n"
+          "from the root to the tip of the chain with the most DOF); every DOF outside it is held\n"
+          "still at the middle of its limits. A tip that no DOF moves is refused.",
+          {{"model", "FILE", "a robot arm (.urdf or .model)", false, true},
+           {"base", "LINK", "the chain's first link, its own joint excluded (default: the root)"},
+           {"tip", "LINK",
+            "the chain's end link, pinned (default: the tip of the chain with the most DOF)"},
+           {"samples", "N",
+            "random configurations (default 10000, at most " + std::to_string(kMaxSamples) + ")"},
+           {"budget-ms", "MS", "time budget per solve (default 5)"},
+           {"tol", "T", "tolerance per pin in metres (default 1e-5)"},
+           {"seed", "S", "random seed (default 1)"},
+           {"json", "", "print JSON"}},
+          run};
 }
 
 }  // namespace marionette::cli

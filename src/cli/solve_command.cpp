@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <ostream>
 
+#include "chain.hpp"
 #include "marionette/commandline/cli_values.hpp"
 #include "marionette/commandline/command.hpp"
 #include "marionette/formats/json_writer.hpp"
@@ -69,6 +70,14 @@ int run(const ParsedArgs& args, std::ostream& out, std::ostream& err) {
   }
   if (solver.constraints().rows() == 0)
     return bad(err, "nothing to solve: give --pin, --orient or --com-xy");
+  // --tip (and --base): only the chain between them moves (chain.hpp)
+  if (args.has("base") && !args.has("tip"))
+    return bad(err, "--base needs --tip (the chain runs from --base down to --tip)");
+  if (args.has("tip")) {
+    Result<Chain> chain = chain_from_args(s, args.get("base"), args.get("tip"), -1);
+    if (!chain) return bad(err, chain.error());
+    solver.constraints().held = chain->held;
+  }
 
   Result<double> damping = positive_option(args, "damping", settings.damping);
   if (!damping) return bad(err, damping.error());
@@ -195,6 +204,10 @@ Command solve_command() {
        {"pin", "LINK:lx,ly,lz=wx,wy,wz", "pin a body point to a world target", true},
        {"orient", "LINK=rx,ry,rz", "also hold LINK's world orientation (a rotation vector)", true},
        {"com-xy", "x,y", "also hold the centre of mass's floor projection at x,y"},
+       {"tip", "LINK",
+        "move only the chain from --base (default: the root) down to LINK; every other DOF is "
+        "held still (TRAC-IK's chain_start and chain_end)"},
+       {"base", "LINK", "the chain's first link, its own joint excluded (needs --tip)"},
        {"rest-pull", "G",
         "pull redundant DOF toward the rest pose, G in [0, 1] per step (default 0)"},
        {"budget-ms", "MS", "time for random restarts when the solve stalls (default 5; 0 = none)"},

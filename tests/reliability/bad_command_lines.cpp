@@ -41,6 +41,11 @@ void long_clip(const std::string& dir) {
       << "marionette-clip 1\nmodel Two-link planar arm\ndofs shoulder elbow\nkey 0 0 0\n"
          "key 100000 0.5 0.5\n";
 }
+// a model no DOF moves
+void zero_dof_model(const std::string& dir) {
+  std::ofstream(dir + "/zero.model")
+      << "marionette-model 1\nname Still\njoint a fixed\n  center 0 0 0\n";
+}
 void short_clip(const std::string& dir) {
   std::ofstream(dir + "/arm.clip")
       << "marionette-clip 1\nmodel Two-link planar arm\ndofs shoulder elbow\nkey 0 0 0\n"
@@ -125,6 +130,38 @@ std::vector<BadCommandLine> make_cases() {
        "marionette: --frames: expected a whole number from 1 to 1000000, got '1000000000'", nullptr,
        false, true},
 
+      // ---- the chain ik-protocol and solve work on: a tip that moves (item 4; ur5.urdf's last
+      // link in file order is `base`, fixed under base_link)
+      {"ik_protocol_tip_no_dof_moves", "ik-protocol --model {DATA}/urdf/ur5.urdf --tip base",
+       "marionette ik-protocol: --tip 'base': no DOF moves it (every joint from the root down to "
+       "it is fixed)"},
+      {"ik_protocol_tip_below_a_fixed_base",
+       "ik-protocol --model {DATA}/urdf/ur5.urdf --base wrist_3_link --tip ee_link",
+       "marionette ik-protocol: --tip 'ee_link': no DOF moves it (every joint from --base "
+       "'wrist_3_link' down to it is fixed)"},
+      {"ik_protocol_unknown_tip", "ik-protocol --model {DATA}/urdf/ur5.urdf --tip tool",
+       "marionette ik-protocol: --tip: unknown link 'tool' (links: world, base_link, "
+       "shoulder_link, upper_arm_link, forearm_link, wrist_1_link, wrist_2_link, wrist_3_link, "
+       "ee_link, tool0, base)"},
+      {"ik_protocol_base_not_above_tip",
+       "ik-protocol --model {DATA}/urdf/ur5.urdf --base tool0 --tip ee_link",
+       "marionette ik-protocol: --base 'tool0' is not above --tip 'ee_link' (the chain runs from "
+       "the base link down to the tip link)"},
+      {"ik_protocol_model_without_dof", "ik-protocol --model {DIR}/zero.model",
+       "marionette ik-protocol: no DOF moves any link of the model: there is nothing to solve",
+       zero_dof_model},
+      {"solve_base_without_tip",
+       "solve --model {DATA}/urdf/ur5.urdf --pin tool0:0,0,0=0.4,0.2,0.4 --base shoulder_link",
+       "marionette solve: --base needs --tip (the chain runs from --base down to --tip)"},
+      {"solve_tip_no_dof_moves",
+       "solve --model {DATA}/urdf/ur5.urdf --pin base:0,0,0=1,1,1 --tip base",
+       "marionette solve: --tip 'base': no DOF moves it (every joint from the root down to it is "
+       "fixed)"},
+      {"solve_fabrik_with_held_dof",
+       "solve " + kArmPin + " --base upper_arm --tip forearm --solver fabrik",
+       "marionette solve: --solver: fabrik: cannot hold DOF still (it moves the whole chain to the "
+       "pin)"},
+
       // ---- inputs are regular files of at most 256 MB: nothing blocks or fills memory (item 14)
       {"fk_fifo_as_model", "fk --model {DIR}/m.model",
        "marionette fk: {DIR}/m.model: not a regular file (a FIFO), expected a file", fifo_model},
@@ -159,8 +196,9 @@ void PrintTo(const BadCommandLine& c, std::ostream* out) {
 
 std::string expand(const std::string& text, const std::string& dir) {
   std::string out = text;
-  for (const auto& [key, value] :
-       {std::pair<std::string, std::string>{"{DIR}", dir}, {"{MODELS}", models_dir()}})
+  for (const auto& [key, value] : {std::pair<std::string, std::string>{"{DIR}", dir},
+                                   {"{MODELS}", models_dir()},
+                                   {"{DATA}", test_data_dir()}})
     for (std::size_t at = out.find(key); at != std::string::npos; at = out.find(key, at))
       out.replace(at, key.size(), value), at += value.size();
   return out;

@@ -13,7 +13,8 @@ namespace marionette::test {
 
 struct BadCommandLine {
   std::string name;  // the test's name: "solve_pin_target_beyond_the_cap"
-  // The arguments after `marionette`; {DIR} is the case's own folder, {MODELS} models/.
+  // The arguments after `marionette`; {DIR} is the case's own folder, {MODELS} models/, {DATA}
+  // tests/data/.
   std::string args;
   std::string message;                              // stderr, one line, {DIR} replaced too
   void (*setup)(const std::string& dir) = nullptr;  // files the case needs in {DIR}
@@ -27,7 +28,7 @@ const std::vector<BadCommandLine>& bad_command_lines();
 // Test names print as the case's name.
 void PrintTo(const BadCommandLine& c, std::ostream* out);
 
-// `text` with {DIR} and {MODELS} replaced.
+// `text` with {DIR}, {MODELS} and {DATA} replaced.
 std::string expand(const std::string& text, const std::string& dir);
 
 }  // namespace marionette::test
