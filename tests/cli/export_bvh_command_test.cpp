@@ -129,9 +129,6 @@ TEST_F(ExportBvhCommand, BadInputExitsTwoWithOneLine) {
            "DOF), got 2\n"},
       {"--model arm2 --clip " + dir_ + "/none.clip" + out,
        "marionette export-bvh: " + dir_ + "/none.clip: cannot open (No such file or directory)\n"},
-      {"--model arm2" + clip + " --out /nonexistent/dir/x.bvh",
-       "marionette export-bvh: /nonexistent/dir/x.bvh: cannot write (No such file or "
-       "directory)\n"},
       {"--model arm2" + clip + out + " --fps 0",
        "marionette export-bvh: --fps: expected a positive number of frames per second, got '0'\n"},
       {"--model arm2" + clip + out + " --units feet",
@@ -147,6 +144,14 @@ TEST_F(ExportBvhCommand, BadInputExitsTwoWithOneLine) {
     EXPECT_EQ(r.out, "");
   }
   EXPECT_FALSE(std::filesystem::exists(dir_ + "/x.bvh"));  // nothing written on any error
+  // a file that cannot be written is a failure to write (exit 1), not bad input
+  const auto r = run_command(marionette_exe() + " export-bvh" + clip +
+                             " --model arm2 --out /nonexistent/dir/x.bvh");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_EQ(r.err,
+            "marionette export-bvh: /nonexistent/dir/x.bvh: cannot write (No such file or "
+            "directory)\n");
+  EXPECT_EQ(r.out, "");
 }
 
 TEST_F(ExportBvhCommand, HelpAndListing) {

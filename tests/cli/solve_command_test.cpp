@@ -93,7 +93,7 @@ TEST(SolveCommand, BadInputExitsTwoWithOneLine) {
       {"--model arm2" + p + " --weights 1",
        "marionette solve: --weights: expected 2 numbers (one per DOF), got 1\n"},
       {"--model arm2" + p + " --iterations 0",
-       "marionette solve: --iterations: expected a positive whole number, got '0'\n"},
+       "marionette solve: --iterations: expected a whole number from 1 to 1000000, got '0'\n"},
       {"--model arm2" + p + " --com-xy 1",
        "marionette solve: --com-xy: expected 2 numbers (x,y), got 1\n"},
       {"--model arm2", "marionette solve: nothing to solve: give --pin, --orient or --com-xy\n"},
