@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <string>
 #include <vector>
 
@@ -127,6 +129,30 @@ TEST(SolveChain, TipAloneRunsFromTheRoot) {
   ASSERT_TRUE(doc.has_value()) << r.out;
   EXPECT_TRUE(doc->at("converged").get<bool>());
   EXPECT_EQ(doc->at("q").at(5).get<double>(), 0.7);
+}
+
+TEST(IkProtocolChain, HelpNamesBaseAndTip) {
+  const auto r = run_command(marionette_exe() + " ik-protocol --help");
+  ASSERT_EQ(r.exit_code, 0);
+  for (const char* opt : {"--base LINK", "--tip LINK", "chain_start", "held"})
+    EXPECT_NE(r.out.find(opt), std::string::npos) << opt;
+}
+
+// The CLI half of "the residual is always the true distance" (the solver's half is issue 18's):
+// on a model no DOF moves, solve prints the pin's real distance, sqrt(75) = 8.66 m, and that it
+// did not converge (it printed "converged after 1 iterations, residual 0 m").
+TEST(SolveZeroDof, PrintsTheTrueDistance) {
+  const std::string dir = test::make_temp_dir("solve-zero-dof");
+  std::ofstream(dir + "/still.model")
+      << "marionette-model 1\nname Still\njoint a fixed\n  center 0 0 0\n";
+  const auto r = run_command(marionette_exe() + " solve --model " + dir +
+                             "/still.model --pin a:0,0,0=5,5,5 --json");
+  std::filesystem::remove_all(dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto doc = test::parse_json(r.out);
+  ASSERT_TRUE(doc.has_value()) << r.out;
+  EXPECT_FALSE(doc->at("converged").get<bool>());
+  EXPECT_NEAR(doc->at("residual").get<double>(), std::sqrt(75.0), 1e-9);
 }
 
 }  // namespace

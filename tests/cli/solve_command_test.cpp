@@ -147,8 +147,9 @@ TEST(SolveCommand, OrientationRestPullAndRestarts) {
 TEST(SolveCommand, HelpListsEveryOption) {
   const auto r = run_command(marionette_exe() + " solve --help");
   ASSERT_EQ(r.exit_code, 0);
-  for (const char* opt : {"--model", "--pin", "--orient", "--com-xy", "--rest-pull", "--budget-ms",
-                          "--damping", "--weights", "--q0", "--iterations", "--tol", "--json"})
+  for (const char* opt :
+       {"--model", "--pin", "--orient", "--com-xy", "--rest-pull", "--budget-ms", "--damping",
+        "--weights", "--q0", "--iterations", "--tol", "--tip", "--base", "--json"})
     EXPECT_NE(r.out.find(opt), std::string::npos) << opt;
 }
 
