@@ -68,6 +68,7 @@ marionette_add_test(formats_tests LABELS formats LIBS marionette_formats SOURCES
   formats/bvh_test.cpp
   formats/clip_file_test.cpp
   formats/file_io_test.cpp
+  formats/json_reader_test.cpp
   formats/json_writer_test.cpp
   formats/model_file_test.cpp
   formats/model_list_test.cpp
@@ -104,6 +105,7 @@ marionette_add_test(media_tests LABELS media LIBS marionette_media SOURCES
 )
 
 marionette_add_test(cli_tests LABELS cli LIBS marionette_cli SOURCES
+  cli/batch_solve_test.cpp
   cli/chain_options_test.cpp
   cli/compare_command_test.cpp
   cli/damping_study_command_test.cpp

@@ -2,6 +2,8 @@
 # fuzzers can call them, and `marionette`, the executable that joins them with the window (app)
 # and the offscreen renderer (headless) when those were built.
 marionette_add_layer(cli
+  batch_problem.cpp
+  batch_solve.cpp
   chain.cpp
   compare_command.cpp
   damping_study_command.cpp

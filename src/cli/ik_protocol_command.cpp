@@ -20,6 +20,7 @@
 #include "chain.hpp"
 #include "marionette/commandline/cli_values.hpp"
 #include "marionette/commandline/command.hpp"
+#include "marionette/formats/file_io.hpp"
 #include "marionette/formats/json_writer.hpp"
 #include "marionette/formats/text.hpp"
 #include "marionette/kinematics/dls.hpp"
@@ -104,12 +105,16 @@ int run(const ParsedArgs& args, std::ostream& out, std::ostream& err) {
   for (const Vec3& p : points) solver.constraints().pins.push_back({tip, p, Vec3(0.0)});
   solver.constraints().held = chain->held;
 
+  // --write-batch: the problems as `solve --batch` lines (batch_problem.hpp), not solved here
+  const std::optional<std::string> batch_out = args.get("write-batch");
+  std::string batch;
+
   std::mt19937 rng(seed);
   Pose goal(s), pose(s);
   std::vector<double> times_us, attempts;
   times_us.reserve(static_cast<std::size_t>(samples));
   int solved = 0;
-  const bool progress = !args.has("json");
+  const bool progress = !args.has("json") && !batch_out;
   const bool terminal = isatty(STDERR_FILENO) != 0;
   for (int i = 0; i < samples; ++i) {
     // a random configuration within the limits (continuous joints in [-pi, pi]); its pose is the
@@ -124,6 +129,28 @@ int run(const ParsedArgs& args, std::ostream& out, std::ostream& err) {
     for (int p = 0; p < 3; ++p)
       solver.constraints().pins[p].target = point_world(goal, tip, points[p]);
 
+    if (batch_out) {
+      JsonWriter j;
+      j.begin_object().key("pins").begin_array();
+      for (const Pin& pin : solver.constraints().pins) {
+        const double point[3] = {pin.p_body.x, pin.p_body.y, pin.p_body.z};
+        const double target[3] = {pin.target.x, pin.target.y, pin.target.z};
+        j.begin_object().key("link").value(s.link(tip).name).key("point").numbers(point);
+        j.key("target").numbers(target).end_object();
+      }
+      j.end_array().key("q0").numbers(middle);
+      if (!chain->held.empty()) {
+        if (args.has("base")) j.key("base").value(s.link(chain->base).name);
+        j.key("tip").value(s.link(tip).name);
+      }
+      Result<std::string> line = j.end_object().text();
+      if (!line) {
+        err << "marionette ik-protocol: " << line.error() << '\n';
+        return kExitFailure;
+      }
+      batch += *line + '\n';
+      continue;
+    }
     pose.q = middle;
     forward_kinematics(s, pose);
     const auto start = std::chrono::steady_clock::now();
@@ -142,6 +169,14 @@ int run(const ParsedArgs& args, std::ostream& out, std::ostream& err) {
     }
   }
   if (progress && terminal) err << '\n';
+  if (batch_out) {
+    if (Result<void> w = write_file_atomic(*batch_out, batch); !w) {
+      err << "marionette ik-protocol: " << w.error() << '\n';
+      return kExitFailure;
+    }
+    out << "wrote " << *batch_out << ": " << samples << " problems\n";
+    return kExitOk;
+  }
 
   double mean_us = 0.0, mean_attempts = 0.0;
   for (std::size_t i = 0; i < times_us.size(); ++i)
@@ -184,7 +219,7 @@ Command ik_protocol_command() {
   return {"ik-protocol",
           "TRAC-IK's benchmark on an arm: random reachable poses, success rate and time",
           "marionette ik-protocol --model ARM.urdf [--base LINK] [--tip LINK] [--samples N] "
-          "[--budget-ms MS] [--tol T] [--seed S] [--json]",
+          "[--budget-ms MS] [--tol T] [--seed S] [--write-batch FILE] [--json]",
           "Samples N configurations within the joint limits, takes each one's tip-link pose from\n"
           "forward kinematics as the target (three pins on the tip link: full position and\n"
           "orientation), and solves from the middle of the limits with damped least squares and\n"
@@ -202,6 +237,9 @@ Command ik_protocol_command() {
            {"budget-ms", "MS", "time budget per solve (default 5)"},
            {"tol", "T", "tolerance per pin in metres (default 1e-5)"},
            {"seed", "S", "random seed (default 1)"},
+           {"write-batch", "FILE",
+            "write the samples as 'marionette solve --batch' problems to FILE instead of "
+            "solving them"},
            {"json", "", "print JSON"}},
           run};
 }

@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <ostream>
 
+#include "batch_solve.hpp"
 #include "chain.hpp"
 #include "marionette/commandline/cli_values.hpp"
 #include "marionette/commandline/command.hpp"
@@ -40,6 +41,8 @@ int run(const ParsedArgs& args, std::ostream& out, std::ostream& err) {
   Result<Model> model = load_model_arg(*args.get("model"));
   if (!model) return bad(err, model.error());
   print_notes(*model, err, "solve");
+  if (args.has("batch")) return run_batch(args, *model, out, err);  // batch_solve.hpp
+  if (args.has("threads")) return bad(err, "--threads needs --batch");
   const Skeleton& s = model->skeleton;
   const std::size_t n = static_cast<std::size_t>(s.dof_count());
 
@@ -192,14 +195,20 @@ int run(const ParsedArgs& args, std::ostream& out, std::ostream& err) {
 }  // namespace
 
 Command solve_command() {
-  return {
+  Command command{
       "solve",
       "inverse kinematics: solve pins (and the COM's xy) with damped least squares",
-      "marionette solve --model FILE --pin LINK:lx,ly,lz=wx,wy,wz [--pin ...] [options] [--json]",
+      "marionette solve --model FILE --pin LINK:lx,ly,lz=wx,wy,wz [--pin ...] [options] [--json]\n"
+      "       marionette solve --model FILE --batch PROBLEMS.jsonl [--threads N] [options]",
       "Moves the body points lx,ly,lz (in LINK's body frame) to the world targets wx,wy,wz\n"
       "with damped least squares (or the --solver method), from --q0 (default: the rest pose),\n"
       "until every constraint is within --tol metres or --iterations steps have run. Exit\n"
-      "status 0 whether or not it converged (the output says which); 2 for bad input.",
+      "status 0 whether or not it converged (the output says which); 2 for bad input.\n"
+      "With --batch FILE it solves one problem per line of FILE (a JSON object: pins,\n"
+      "orientations, com_xy, q0, hold, base, tip) on --threads threads and prints one JSON\n"
+      "answer per line in input order (line, q, converged, iterations, residual, attempts). The\n"
+      "answers do not depend on the thread count or the machine's speed: random restarts stop\n"
+      "at the --iterations cap, not on a clock, unless --budget-ms is given.",
       {{"model", "FILE", "model file (.model), or the name of a bundled model (arm2)", false, true},
        {"pin", "LINK:lx,ly,lz=wx,wy,wz", "pin a body point to a world target", true},
        {"orient", "LINK=rx,ry,rz", "also hold LINK's world orientation (a rotation vector)", true},
@@ -223,6 +232,8 @@ Command solve_command() {
        {"tol", "T", "convergence tolerance in metres (default 1e-9)"},
        {"json", "", "print JSON"}},
       run};
+  for (OptionSpec& o : batch_options()) command.options.push_back(std::move(o));
+  return command;
 }
 
 }  // namespace marionette::cli

@@ -8,6 +8,7 @@ marionette_add_layer(formats
   clip_file.cpp
   file_io.cpp
   interrupt_cleanup.cpp
+  json_reader.cpp
   json_writer.cpp
   model.cpp
   model_file.cpp

@@ -52,6 +52,14 @@ void short_clip(const std::string& dir) {
          "key 1 0.5 0.5\n";
 }
 
+// a batch of problems for arm2 whose second line is `bad`
+void write_batch(const std::string& dir, const char* bad) {
+  std::ofstream(dir + "/p.jsonl") << R"({"pins": [{"link": "forearm", "target": [0.7, 0, 1.8]}]})"
+                                  << "\n"
+                                  << bad << "\n";
+}
+const std::string kBatch = "solve --model arm2 --batch {DIR}/p.jsonl";
+
 std::vector<BadCommandLine> make_cases() {
   return {
       // ---- every number a user gives is within +-1e9, as in the files (issue 17, item 3)
@@ -161,6 +169,53 @@ std::vector<BadCommandLine> make_cases() {
        "solve " + kArmPin + " --base upper_arm --tip forearm --solver fabrik",
        "marionette solve: --solver: fabrik: cannot hold DOF still (it moves the whole chain to the "
        "pin)"},
+
+      // ---- solve --batch: a bad line is refused with its number before anything is solved
+      {"solve_batch_line_not_json", kBatch,
+       "marionette solve: {DIR}/p.jsonl:2: column 11: expected a value (an object, array, "
+       "string, number, true, false or null)",
+       [](const std::string& d) { write_batch(d, R"({"pins": [})"); }},
+      {"solve_batch_unknown_key", kBatch,
+       "marionette solve: {DIR}/p.jsonl:2: unknown key 'speed' (expected pins, orientations, "
+       "com_xy, q0, hold, base, tip)",
+       [](const std::string& d) {
+         write_batch(d, R"({"pins": [{"link": "forearm", "target": [0.7, 0, 1.8]}], "speed": 2})");
+       }},
+      {"solve_batch_unknown_link", kBatch,
+       "marionette solve: {DIR}/p.jsonl:2: pins[0].link: unknown link 'hand'",
+       [](const std::string& d) {
+         write_batch(d, R"({"pins": [{"link": "hand", "target": [0.7, 0, 1.8]}]})");
+       }},
+      {"solve_batch_target_beyond_the_cap", kBatch,
+       "marionette solve: {DIR}/p.jsonl:2: pins[0].target: 1e+308 is not within +-1e9",
+       [](const std::string& d) {
+         write_batch(d, R"({"pins": [{"link": "forearm", "target": [1e308, 0, 1.8]}]})");
+       }},
+      {"solve_batch_unknown_held_dof", kBatch,
+       "marionette solve: {DIR}/p.jsonl:2: hold: unknown DOF 'wrist'",
+       [](const std::string& d) {
+         write_batch(
+             d, R"({"pins": [{"link": "forearm", "target": [0.7, 0, 1.8]}], "hold": ["wrist"]})");
+       }},
+      {"solve_batch_tip_no_dof_moves", kBatch,
+       "marionette solve: {DIR}/p.jsonl:2: tip 'base': no DOF moves it (every joint from the "
+       "root down to it is fixed)",
+       [](const std::string& d) {
+         write_batch(d,
+                     R"({"pins": [{"link": "forearm", "target": [0.7, 0, 1.8]}], "tip": "base"})");
+       }},
+      {"solve_batch_nothing_to_solve", kBatch,
+       "marionette solve: {DIR}/p.jsonl:2: nothing to solve: give pins, orientations or com_xy",
+       [](const std::string& d) { write_batch(d, "{}"); }},
+      {"solve_batch_fifo", "solve --model arm2 --batch {DIR}/p.jsonl",
+       "marionette solve: {DIR}/p.jsonl: not a regular file (a FIFO), expected a file",
+       [](const std::string& d) { make_fifo(d + "/p.jsonl"); }},
+      {"solve_batch_with_a_pin_option", kBatch + " --pin forearm:0,0,0=1,1,1",
+       "marionette solve: --batch: --pin belongs on each line of the file",
+       [](const std::string& d) { write_batch(d, "{}"); }},
+      {"solve_batch_threads_beyond_the_bound", kBatch + " --threads 1000",
+       "marionette solve: --threads: expected a whole number from 1 to 256, got '1000'",
+       [](const std::string& d) { write_batch(d, "{}"); }},
 
       // ---- inputs are regular files of at most 256 MB: nothing blocks or fills memory (item 14)
       {"fk_fifo_as_model", "fk --model {DIR}/m.model",
