@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Regenerates bench/RESULTS.md: times every operation in one process (Google Benchmark, medians
 # of 5 repetitions), counts instructions per operation under callgrind, times the whole frame
-# (bench/frame_bench.cpp), measures memory (bench/memory.sh), and writes the tables.
+# (bench/frame_bench.cpp), measures memory (bench/memory.sh) and batch solves
+# (bench/batch_solve.sh), and writes the tables.
 # Usage: bench/run_all.sh BUILD_DIR [--quick]   (./dev bench calls it; --quick: 1 repetition)
 set -euo pipefail
 build=${1:?usage: bench/run_all.sh BUILD_DIR [--quick]}
@@ -54,6 +55,9 @@ else
 fi
 echo "marionette: memory (window under Xvfb; the drag session takes ${drag} s)"
 "$root/bench/memory.sh" "$build" "$out/memory.md" "$drag" || echo "marionette: memory not measured"
+
+echo "marionette: batch solves, 10000 TRAC-IK problems with 1 and 2 threads"
+"$root/bench/batch_solve.sh" "$build" "$out/batch.md" || echo "marionette: batch solves not measured"
 
 python3 "$root/bench/write_results.py" "$out" "$root/bench/RESULTS.md"
 echo "marionette: wrote $root/bench/RESULTS.md"

@@ -131,7 +131,7 @@ def main():
             lines.append(f"| {name} | {b['real_time']:.2f} | {b['ik_ms']:.3f} | {b['draw_ms']:.2f} | "
                          f"{b['residual_mm']:.1f} |")
         lines.append("")
-    for extra in ["memory.md"]:
+    for extra in ["memory.md", "batch.md"]:
         path = os.path.join(out_dir, extra)
         if os.path.exists(path):
             lines.append(open(path).read().rstrip() + "\n")
