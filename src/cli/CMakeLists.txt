@@ -11,6 +11,7 @@ marionette_add_layer(cli
   fk_command.cpp
   ik_protocol_command.cpp
   solve_command.cpp
+  solve_settings.cpp
   target_paths.cpp
 )
 

@@ -19,6 +19,7 @@
 #include "marionette/formats/json_writer.hpp"
 #include "marionette/formats/text.hpp"
 #include "marionette/kinematics/dls.hpp"
+#include "solve_settings.hpp"
 
 namespace marionette::cli {
 namespace {
@@ -26,8 +27,6 @@ namespace {
 // Bounds on what a user gives: threads, problems in one file.
 constexpr int kMaxThreads = 256;
 constexpr std::size_t kMaxProblems = 1000000;
-// Per problem, as solve's --iterations (all attempts together).
-constexpr int kMaxIterations = 1000000;
 // Without --budget-ms the restarts have no clock: a deadline this far (ms, 11.6 days) is never met
 // and the --iterations cap ends them.
 constexpr double kNoDeadlineMs = 1e9;
@@ -88,39 +87,7 @@ int run_batch(const ParsedArgs& args, const Model& model, std::ostream& out, std
   settings.damping = model.damping;
   settings.restarts = true;
   settings.budget_ms = kNoDeadlineMs;
-  if (const auto d = args.get("damping")) {
-    Result<double> v = parse_number_arg(*d, "--damping", "a positive number");
-    if (v && !(*v > 0.0))
-      v = make_error("--damping: expected a positive number, got " + marionette::quoted(*d));
-    if (!v) return bad(err, v.error());
-    settings.damping = *v;
-  }
-  if (const auto t = args.get("tol")) {
-    Result<double> v = parse_number_arg(*t, "--tol", "a positive number");
-    if (v && !(*v > 0.0)) v = make_error("--tol: expected a positive number, got " + marionette::quoted(*t));
-    if (!v) return bad(err, v.error());
-    settings.tolerance = *v;
-  }
-  if (const auto g = args.get("rest-pull")) {
-    const auto v = parse_number(*g);
-    if (!v || *v < 0.0 || *v > 1.0)
-      return bad(err, "--rest-pull: expected a number in [0, 1], got " + marionette::quoted(*g));
-    settings.rest_pull = *v;
-  }
-  if (const auto b = args.get("budget-ms")) {
-    Result<double> v = parse_number_arg(*b, "--budget-ms", "milliseconds >= 0");
-    if (v && *v < 0.0) v = make_error("--budget-ms: expected milliseconds >= 0, got " + marionette::quoted(*b));
-    if (!v) return bad(err, v.error());
-    settings.budget_ms = *v;
-    settings.restarts = *v > 0.0;
-  }
-  if (const auto it = args.get("iterations")) {
-    const auto v = parse_count(*it);
-    if (!v || *v == 0 || *v > kMaxIterations)
-      return bad(err, "--iterations: expected a whole number from 1 to " +
-                          std::to_string(kMaxIterations) + ", got " + marionette::quoted(*it));
-    settings.max_iterations = *v;
-  }
+  if (Result<void> read = read_solve_settings(args, settings); !read) return bad(err, read.error());
   int threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   if (const auto t = args.get("threads")) {
     const auto v = parse_count(*t);

@@ -11,12 +11,11 @@
 #include "marionette/formats/text.hpp"
 #include "marionette/kinematics/dls.hpp"
 #include "marionette/kinematics/solvers.hpp"
+#include "solve_settings.hpp"
 
 namespace marionette::cli {
 namespace {
 
-// The most --iterations a user may ask for (a solve of 1000 steps is the default).
-constexpr int kMaxIterations = 1000000;
 // The most DOF ccd and fabrik take: their sweeps cost DOF^2 per iteration (2000 DOF: about 0.1 s
 // per iteration; a 100000-joint chain would take minutes for two).
 constexpr int kMaxSweepDof = 2000;
@@ -24,17 +23,6 @@ constexpr int kMaxSweepDof = 2000;
 int bad(std::ostream& err, const std::string& message) {
   err << "marionette solve: " << message << '\n';
   return kExitBadInput;
-}
-
-// A positive number option, or an error naming it.
-Result<double> positive_option(const ParsedArgs& args, const char* name, double fallback) {
-  const auto text = args.get(name);
-  if (!text) return fallback;
-  const std::string option = std::string("--") + name;
-  Result<double> v = parse_number_arg(*text, option, "a positive number");
-  if (v && !(*v > 0.0))
-    return make_error(option + ": expected a positive number, got " + marionette::quoted(*text));
-  return v;
 }
 
 int run(const ParsedArgs& args, std::ostream& out, std::ostream& err) {
@@ -82,33 +70,7 @@ int run(const ParsedArgs& args, std::ostream& out, std::ostream& err) {
     solver.constraints().held = chain->held;
   }
 
-  Result<double> damping = positive_option(args, "damping", settings.damping);
-  if (!damping) return bad(err, damping.error());
-  settings.damping = *damping;
-  Result<double> tol = positive_option(args, "tol", settings.tolerance);
-  if (!tol) return bad(err, tol.error());
-  settings.tolerance = *tol;
-  if (const auto g = args.get("rest-pull")) {
-    const auto v = parse_number(*g);
-    if (!v || *v < 0.0 || *v > 1.0)
-      return bad(err, "--rest-pull: expected a number in [0, 1], got " + marionette::quoted(*g));
-    settings.rest_pull = *v;
-  }
-  if (const auto b = args.get("budget-ms")) {
-    Result<double> v = parse_number_arg(*b, "--budget-ms", "milliseconds >= 0");
-    if (v && *v < 0.0)
-      v = make_error("--budget-ms: expected milliseconds >= 0, got " + marionette::quoted(*b));
-    if (!v) return bad(err, v.error());
-    settings.budget_ms = *v;
-    settings.restarts = *v > 0.0;
-  }
-  if (const auto it = args.get("iterations")) {
-    const auto v = parse_count(*it);
-    if (!v || *v == 0 || *v > kMaxIterations)
-      return bad(err, "--iterations: expected a whole number from 1 to " +
-                          std::to_string(kMaxIterations) + ", got " + marionette::quoted(*it));
-    settings.max_iterations = *v;
-  }
+  if (Result<void> read = read_solve_settings(args, settings); !read) return bad(err, read.error());
   if (const auto w = args.get("weights")) {
     auto values = parse_exact_list(*w, n, "--weights", "one per DOF");
     if (!values) return bad(err, values.error());
@@ -228,7 +190,7 @@ Command solve_command() {
        {"weights", "w1,w2,...", "joint weights, one per DOF (heavier moves less; default 1)"},
        {"q0", "a,b,...", "starting joint values, one per DOF (default: rest pose)"},
        {"iterations", "N",
-        "iteration cap (default 1000, at most " + std::to_string(kMaxIterations) + ")"},
+        "iteration cap (default 1000, at most " + std::to_string(kMaxSolveIterations) + ")"},
        {"tol", "T", "convergence tolerance in metres (default 1e-9)"},
        {"json", "", "print JSON"}},
       run};
