@@ -145,7 +145,7 @@ def main():
                 lines.append(f"| {b['run_name'].split('/')[1]} | {b['real_time']:.1f} | {b['joints']:.0f} | "
                              f"{b['triangles']:.0f} |")
             lines.append("")
-    for extra in ["memory.md"]:
+    for extra in ["memory.md", "batch.md"]:
         path = os.path.join(out_dir, extra)
         if os.path.exists(path):
             lines.append(open(path).read().rstrip() + "\n")

@@ -2,6 +2,9 @@
 # fuzzers can call them, and `marionette`, the executable that joins them with the window (app)
 # and the offscreen renderer (headless) when those were built.
 marionette_add_layer(cli
+  batch_problem.cpp
+  batch_solve.cpp
+  chain.cpp
   compare_command.cpp
   damping_study_command.cpp
   export_bvh_command.cpp
@@ -9,6 +12,7 @@ marionette_add_layer(cli
   fk_command.cpp
   ik_protocol_command.cpp
   solve_command.cpp
+  solve_settings.cpp
   target_paths.cpp
 )
 

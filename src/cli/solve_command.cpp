@@ -3,6 +3,8 @@
 #include <cstdio>
 #include <ostream>
 
+#include "batch_solve.hpp"
+#include "chain.hpp"
 #include "marionette/commandline/cli_values.hpp"
 #include "marionette/commandline/command.hpp"
 #include "marionette/formats/json_writer.hpp"
@@ -10,30 +12,26 @@
 #include "marionette/formats/text.hpp"
 #include "marionette/kinematics/dls.hpp"
 #include "marionette/kinematics/solvers.hpp"
+#include "solve_settings.hpp"
 
 namespace marionette::cli {
 namespace {
+
+// The most DOF ccd and fabrik take: their sweeps cost DOF^2 per iteration (2000 DOF: about 0.1 s
+// per iteration; a 100000-joint chain would take minutes for two).
+constexpr int kMaxSweepDof = 2000;
 
 int bad(std::ostream& err, const std::string& message) {
   err << "marionette solve: " << message << '\n';
   return kExitBadInput;
 }
 
-// A positive number option, or an error naming it.
-Result<double> positive_option(const ParsedArgs& args, const char* name, double fallback) {
-  const auto text = args.get(name);
-  if (!text) return fallback;
-  const auto v = parse_number(*text);
-  if (!v || !(*v > 0.0))
-    return make_error(std::string("--") + name + ": expected a positive number, got " +
-                      marionette::quoted(*text));
-  return *v;
-}
-
 int run(const ParsedArgs& args, std::ostream& out, std::ostream& err) {
   Result<Model> model = load_model_arg(*args.get("model"), load_options_from(args));
   if (!model) return bad(err, model.error());
   print_notes(*model, err, "solve");
+  if (args.has("batch")) return run_batch(args, *model, out, err);  // batch_solve.hpp
+  if (args.has("threads")) return bad(err, "--threads needs --batch");
   const Skeleton& s = model->skeleton;
   const std::size_t n = static_cast<std::size_t>(s.dof_count());
 
@@ -67,33 +65,16 @@ int run(const ParsedArgs& args, std::ostream& out, std::ostream& err) {
   }
   if (solver.constraints().rows() == 0)
     return bad(err, "nothing to solve: give --pin, --orient or --com-xy");
+  // --tip (and --base): only the chain between them moves (chain.hpp)
+  if (args.has("base") && !args.has("tip"))
+    return bad(err, "--base needs --tip (the chain runs from --base down to --tip)");
+  if (args.has("tip")) {
+    Result<Chain> chain = chain_from_args(s, args.get("base"), args.get("tip"), -1);
+    if (!chain) return bad(err, chain.error());
+    solver.constraints().held = chain->held;
+  }
 
-  Result<double> damping = positive_option(args, "damping", settings.damping);
-  if (!damping) return bad(err, damping.error());
-  settings.damping = *damping;
-  Result<double> tol = positive_option(args, "tol", settings.tolerance);
-  if (!tol) return bad(err, tol.error());
-  settings.tolerance = *tol;
-  if (const auto g = args.get("rest-pull")) {
-    const auto v = parse_number(*g);
-    if (!v || *v < 0.0 || *v > 1.0)
-      return bad(err, "--rest-pull: expected a number in [0, 1], got " + marionette::quoted(*g));
-    settings.rest_pull = *v;
-  }
-  if (const auto b = args.get("budget-ms")) {
-    const auto v = parse_number(*b);
-    if (!v || *v < 0.0)
-      return bad(err, "--budget-ms: expected milliseconds >= 0, got " + marionette::quoted(*b));
-    settings.budget_ms = *v;
-    settings.restarts = *v > 0.0;
-  }
-  if (const auto it = args.get("iterations")) {
-    const auto v = parse_count(*it);
-    if (!v || *v == 0)
-      return bad(err,
-                 "--iterations: expected a positive whole number, got " + marionette::quoted(*it));
-    settings.max_iterations = *v;
-  }
+  if (Result<void> read = read_solve_settings(args, settings); !read) return bad(err, read.error());
   if (const auto w = args.get("weights")) {
     auto values = parse_exact_list(*w, n, "--weights", "one per DOF");
     if (!values) return bad(err, values.error());
@@ -114,6 +95,10 @@ int run(const ParsedArgs& args, std::ostream& out, std::ostream& err) {
   const std::string solver_name = args.get("solver").value_or("dls");
   Result<std::unique_ptr<Solver>> other = make_solver(solver_name, s);
   if (!other) return bad(err, "--solver: " + other.error());
+  if ((solver_name == "ccd" || solver_name == "fabrik") && s.dof_count() > kMaxSweepDof)
+    return bad(err, "--solver " + solver_name + ": at most " + std::to_string(kMaxSweepDof) +
+                        " DOF (its sweeps cost DOF^2 per iteration), the model has " +
+                        std::to_string(s.dof_count()));
   if (solver_name != "dls") {
     if (args.has("rest-pull") || args.has("budget-ms"))
       return bad(err, "--solver " + solver_name + ": --rest-pull and --budget-ms are dls options");
@@ -154,7 +139,12 @@ int run(const ParsedArgs& args, std::ostream& out, std::ostream& err) {
       j.key("com").numbers(com);
     }
     j.end_object();
-    out << j.str() << '\n';
+    Result<std::string> text = j.text();
+    if (!text) {
+      err << "marionette solve: " << text.error() << '\n';
+      return kExitFailure;
+    }
+    out << *text << '\n';
   } else {
     char line[160];
     std::snprintf(line, sizeof line,
@@ -171,37 +161,50 @@ int run(const ParsedArgs& args, std::ostream& out, std::ostream& err) {
 }  // namespace
 
 Command solve_command() {
-  return {
+  Command command{
       "solve",
       "inverse kinematics: solve pins (and the COM's xy) with damped least squares",
-      "marionette solve --model FILE --pin LINK:lx,ly,lz=wx,wy,wz [--pin ...] [options] [--json]",
-      "Moves the points lx,ly,lz (in LINK's frame: a URDF link frame) to the world targets "
-      "wx,wy,wz\n"
-      "with damped least squares (or the --solver method), from --q0 (default: the rest pose),\n"
-      "until every constraint is within --tol metres or --iterations steps have run. Exit\n"
-      "status 0 whether or not it converged (the output says which); 2 for bad input.",
+      "marionette solve --model FILE --pin LINK:lx,ly,lz=wx,wy,wz [--pin ...] [options] [--json]\n"
+      "       marionette solve --model FILE --batch PROBLEMS.jsonl [--threads N] [options]",
+      "Moves the points lx,ly,lz (in LINK's frame: a URDF link frame) to the world targets\n"
+      "wx,wy,wz with damped least squares (or the --solver method), from --q0 (default: the\n"
+      "rest pose), until every constraint is within --tol metres or --iterations steps have\n"
+      "run. Exit status 0 whether or not it converged (the output says which); 2 for bad input.\n"
+      "With --batch FILE it solves one problem per line of FILE (a JSON object: pins,\n"
+      "orientations, com_xy, q0, hold, base, tip) on --threads threads and prints one JSON\n"
+      "answer per line in input order (line, q, converged, iterations, residual, attempts). The\n"
+      "answers do not depend on the thread count or the machine's speed: random restarts stop\n"
+      "at the --iterations cap, not on a clock, unless --budget-ms is given.",
       with_model_load_options(
           {{"model", "FILE",
             "model file (.model, .urdf, .bvh, .gltf, ...), or a bundled model's name (arm2)", false,
             true},
            {"pin", "LINK:lx,ly,lz=wx,wy,wz", "pin a body point to a world target", true},
-           {"orient", "LINK=rx,ry,rz",
-            "also hold LINK's frame's world orientation (a rotation vector)", true},
+           {"orient", "LINK=rx,ry,rz", "also hold LINK's world orientation (a rotation vector)",
+            true},
            {"com-xy", "x,y", "also hold the centre of mass's floor projection at x,y"},
+           {"tip", "LINK",
+            "move only the chain from --base (default: the root) down to LINK; every other DOF is "
+            "held still (TRAC-IK's chain_start and chain_end)"},
+           {"base", "LINK", "the chain's first link, its own joint excluded (needs --tip)"},
            {"rest-pull", "G",
             "pull redundant DOF toward the rest pose, G in [0, 1] per step (default 0)"},
            {"budget-ms", "MS",
             "time for random restarts when the solve stalls (default 5; 0 = none)"},
            {"solver", "NAME",
             "IK method: dls (default), transpose, pinv, sdls, ccd or fabrik (see 'marionette "
-            "compare')"},
+            "compare'); ccd and fabrik take at most " +
+                std::to_string(kMaxSweepDof) + " DOF"},
            {"damping", "D", "damping delta (default: the model's recommendation)"},
            {"weights", "w1,w2,...", "joint weights, one per DOF (heavier moves less; default 1)"},
            {"q0", "a,b,...", "starting joint values, one per DOF (default: rest pose)"},
-           {"iterations", "N", "iteration cap (default 1000)"},
+           {"iterations", "N",
+            "iteration cap (default 1000, at most " + std::to_string(kMaxSolveIterations) + ")"},
            {"tol", "T", "convergence tolerance in metres (default 1e-9)"},
            {"json", "", "print JSON"}}),
       run};
+  for (OptionSpec& o : batch_options()) command.options.push_back(std::move(o));
+  return command;
 }
 
 }  // namespace marionette::cli

@@ -15,6 +15,8 @@ marionette_add_layer(formats
   file_io.cpp
   gltf_container.cpp
   gltf_export.cpp
+  interrupt_cleanup.cpp
+  json_reader.cpp
   json_writer.cpp
   link_frames.cpp
   mesh_import.cpp

@@ -1,6 +1,7 @@
 #include "marionette/numerics/linalg.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cassert>
 #include <cmath>
 #include <utility>
@@ -49,16 +50,37 @@ double Matrix::max_abs() const {
 
 namespace {
 
+// The row scales of the singularity test: on the stack for the fixed sizes, else a buffer kept
+// per thread, so a factorisation allocates only when it meets a larger n than before.
+template <int kN>
+struct RowScales {
+  std::array<double, kN> values;
+  double* get(int) { return values.data(); }
+};
+template <>
+struct RowScales<0> {
+  double* get(int n) {
+    thread_local std::vector<double> buffer;
+    if (buffer.size() < static_cast<std::size_t>(n)) buffer.resize(static_cast<std::size_t>(n));
+    return buffer.data();
+  }
+};
+
 // The LU kernels, written once: with kN > 0 the size is a compile-time constant and the compiler
 // unrolls the loops (the IK step's systems are mostly 3 x 3 to 6 x 6); kN = 0 takes n at run time.
 template <int kN>
 bool lu_factor_impl(double* a, int runtime_n, int* pivots) {
   const int n = kN > 0 ? kN : runtime_n;
-  // scale for the singularity test: the largest entry of the input
-  double scale = 0.0;
-  for (int i = 0; i < n * n; ++i) scale = std::max(scale, std::abs(a[i]));
-  const double threshold = kSingularPivotRelative * scale;
-  if (!(scale > 0.0) || !std::isfinite(scale)) return false;
+  // each row's scale for the singularity test: its largest entry in the input (a zero row, or
+  // one that is not finite, is singular)
+  RowScales<kN> storage;
+  double* scale = storage.get(n);
+  for (int i = 0; i < n; ++i) {
+    double s = 0.0;
+    for (int j = 0; j < n; ++j) s = std::max(s, std::abs(a[i * n + j]));
+    if (!(s > 0.0) || !std::isfinite(s)) return false;
+    scale[i] = s;
+  }
 
   for (int k = 0; k < n; ++k) {
     // partial pivoting: bring the largest |a(i,k)|, i >= k, to the diagonal
@@ -69,9 +91,12 @@ bool lu_factor_impl(double* a, int runtime_n, int* pivots) {
       if (v > best) best = v, p = i;
     }
     pivots[k] = p;
-    if (!(best > threshold)) return false;
-    if (p != k)
+    // singular: the pivot is lost in the rounding of its own row
+    if (!(best > kSingularPivotRelative * scale[p])) return false;
+    if (p != k) {
       for (int j = 0; j < n; ++j) std::swap(a[k * n + j], a[p * n + j]);
+      std::swap(scale[k], scale[p]);
+    }
 
     // eliminate below the pivot; multipliers are stored in place (the unit-lower L), and the
     // pivot's reciprocal replaces it on the diagonal so solves multiply instead of divide

@@ -5,7 +5,7 @@
 #include <cstring>
 #include <fstream>
 
-#include "json_reader.hpp"
+#include "json.hpp"
 #include "run_command.hpp"
 #include "xvfb_driver.hpp"
 
@@ -41,10 +41,10 @@ TEST_F(AssetsWindowEndToEnd, CtrlEWritesTheMeshedRobotAsGlbBesideTheClip) {
   ASSERT_NE(r.out.find("exit=0"), std::string::npos) << r.out << r.err << app_err;
   const std::optional<test::WindowStateFile> state = read_state(state_path);
   ASSERT_TRUE(state);
-  EXPECT_TRUE(state->json["skin"].boolean) << "the meshes are shown";
-  EXPECT_NE(
-      state->json["info"].string.find("exported " + glb + ": 10 joints, 15872 triangles, 1 keys"),
-      std::string::npos)
+  EXPECT_TRUE(state->json.at("skin").get<bool>()) << "the meshes are shown";
+  EXPECT_NE(state->json.at("info").get<std::string>().find("exported " + glb +
+                                                           ": 10 joints, 15872 triangles, 1 keys"),
+            std::string::npos)
       << state->text;
   // a .glb whose JSON names the robot's joints and has the one key
   std::ifstream in(glb, std::ios::binary);
@@ -55,8 +55,8 @@ TEST_F(AssetsWindowEndToEnd, CtrlEWritesTheMeshedRobotAsGlbBesideTheClip) {
   std::memcpy(&json_length, bytes.data() + 12, 4);
   const auto doc = test::parse_json(bytes.substr(20, json_length));
   ASSERT_TRUE(doc.has_value());
-  EXPECT_EQ((*doc)["nodes"].size(), 11u);  // 10 joints and the mesh
-  EXPECT_EQ((*doc)["nodes"][1]["name"].string, "panda_joint1");
+  EXPECT_EQ((*doc).at("nodes").size(), 11u);  // 10 joints and the mesh
+  EXPECT_EQ((*doc).at("nodes")[1].at("name").get<std::string>(), "panda_joint1");
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "environment_skip.hpp"
 #include "run_command.hpp"
 
 namespace marionette {
@@ -59,7 +60,7 @@ TEST(ExportGltfCommand, BadInputExitsTwoWithOneLineAndWritesNothing) {
 // Debian's assimp test models' broken files, as --model: one line naming the file, exit 2.
 TEST(ExportGltfCommand, BrokenCharacterFilesExitTwoWithOneLine) {
   const std::string models = "/usr/share/assimp/models/";
-  if (!std::filesystem::exists(models + "invalid")) GTEST_SKIP() << "no assimp-testmodels";
+  if (!std::filesystem::exists(models + "invalid")) MARIONETTE_SKIP() << "no assimp-testmodels";
   for (const std::string f :
        {"invalid/empty.x", "invalid/OutOfMemory.off", "glTF2/wrongTypes/badArray.gltf",
         "glTF2/wrongTypes/badNumber.gltf", "glTF2/RecursiveNodes/RecursiveNodes.gltf",

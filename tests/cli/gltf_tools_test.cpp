@@ -9,7 +9,8 @@
 #include <cstdlib>
 #include <filesystem>
 
-#include "json_reader.hpp"
+#include "environment_skip.hpp"
+#include "json.hpp"
 #include "marionette/formats/clip_file.hpp"
 #include "marionette/formats/gltf_export.hpp"
 #include "marionette/formats/model_file.hpp"
@@ -33,26 +34,27 @@ constexpr double kJointTolerance = 1e-5;  // metres: the issue's bar; glTF store
       if (ci && std::string(ci) == "true")                                          \
         FAIL() << "the glTF test tools are not in " << kTools                       \
                << " (tests/tools/install_test_tools.sh failed; see its log there)"; \
-      GTEST_SKIP() << "the glTF test tools are not installed in " << kTools;        \
+      MARIONETTE_SKIP() << "the glTF test tools are not installed in " << kTools;   \
     }                                                                               \
   } while (0)
 
-test::JsonValue run_json(const std::string& command) {
+test::Json run_json(const std::string& command) {
   const test::CommandResult r = test::run_command(command);
   EXPECT_EQ(r.exit_code, 0) << command << "\n" << r.err;
   const auto json = test::parse_json(r.out);
   EXPECT_TRUE(json.has_value()) << command << "\n" << r.out << r.err;
-  return json ? *json : test::JsonValue{};
+  return json ? *json : test::Json{};
 }
 
 void expect_valid(const fs::path& file) {
-  const test::JsonValue report =
-      run_json("node " + kScripts + "gltf_validate.js " + (kTools / "node/node_modules").string() +
-               " " + file.string());
-  EXPECT_EQ(report["errors"].number, 0.0)
-      << file << ": " << (report["messages"].size() ? report["messages"][0].string : "");
-  EXPECT_EQ(report["warnings"].number, 0.0)
-      << file << ": " << (report["messages"].size() ? report["messages"][0].string : "");
+  const test::Json report = run_json("node " + kScripts + "gltf_validate.js " +
+                                     (kTools / "node/node_modules").string() + " " + file.string());
+  EXPECT_EQ(report.at("errors").get<double>(), 0.0)
+      << file << ": "
+      << (report.at("messages").size() ? report.at("messages")[0].get<std::string>() : "");
+  EXPECT_EQ(report.at("warnings").get<double>(), 0.0)
+      << file << ": "
+      << (report.at("messages").size() ? report.at("messages")[0].get<std::string>() : "");
 }
 
 Vec3 to_gltf(const Vec3& p) {
@@ -78,15 +80,15 @@ void check_export(const std::string& model_arg, const std::string& extra, const 
   ASSERT_TRUE(m.ok()) << m.error();
   const std::optional<Clip> clip = model_motion_clip(*m);
   ASSERT_TRUE(clip.has_value());
-  const test::JsonValue back = run_json((kTools / "venv/bin/python").string() + " " + kScripts +
-                                        "gltf_read.py joints " + out.string());
+  const test::Json back = run_json((kTools / "venv/bin/python").string() + " " + kScripts +
+                                   "gltf_read.py joints " + out.string());
   const Skeleton& s = m->skeleton;
-  ASSERT_EQ(back["joints"].size(), static_cast<std::size_t>(s.joint_count()));
+  ASSERT_EQ(back.at("joints").size(), static_cast<std::size_t>(s.joint_count()));
   const double shift = clip->start_time() < 0.0 ? -clip->start_time() : 0.0;
   Pose pose(s);
   std::size_t keys_checked = 0;
-  for (std::size_t k = 0; k < back["times"].size(); ++k) {
-    const double t = back["times"][k].number - shift;
+  for (std::size_t k = 0; k < back.at("times").size(); ++k) {
+    const double t = back.at("times")[k].get<double>() - shift;
     // at a key of the clip its own q (a looping clip sampled at its end gives its start)
     pose.q.clear();
     for (const ClipKey& key : clip->keys)
@@ -94,8 +96,9 @@ void check_export(const std::string& model_arg, const std::string& extra, const 
     if (pose.q.empty()) sample_clip(s, *clip, t, pose.q);
     forward_kinematics(s, pose);
     for (int j = 0; j < s.joint_count(); ++j) {
-      ASSERT_EQ(back["joints"][static_cast<std::size_t>(j)].string, s.joint_name(j));
-      const std::vector<double> p = back["positions"][k][static_cast<std::size_t>(j)].numbers();
+      ASSERT_EQ(back.at("joints")[static_cast<std::size_t>(j)].get<std::string>(), s.joint_name(j));
+      const std::vector<double> p =
+          back.at("positions")[k][static_cast<std::size_t>(j)].get<std::vector<double>>();
       const Vec3 ours = to_gltf(pose.world_from_body[static_cast<std::size_t>(j)].translation);
       ASSERT_LT(norm(Vec3(p[0], p[1], p[2]) - ours), kJointTolerance)
           << model_arg << " joint " << s.joint_name(j) << " at " << t << " s";
@@ -117,7 +120,7 @@ TEST(GltfTools, ImportedCharactersPassTheValidatorAndReadBackAtEveryKey) {
   REQUIRE_TOOLS();
   const std::string models = "/usr/share/assimp/models/";
   if (!fs::exists(models + "glTF2/simple_skin/simple_skin.gltf"))
-    GTEST_SKIP() << "no assimp-testmodels";
+    MARIONETTE_SKIP() << "no assimp-testmodels";
   check_export(models + "glTF2/simple_skin/simple_skin.gltf", "", ".glb");
   check_export(models + "FBX/animation_with_skeleton.fbx", "", ".glb");
   check_export(models + "X/Testwuson.X", "--animation Wuson_Walk", ".gltf");
@@ -126,7 +129,7 @@ TEST(GltfTools, ImportedCharactersPassTheValidatorAndReadBackAtEveryKey) {
 TEST(GltfTools, ImportedSkinIsWhereTheGltfSpecPutsIt) {
   REQUIRE_TOOLS();
   const std::string file = "/usr/share/assimp/models/glTF2/simple_skin/simple_skin.gltf";
-  if (!fs::exists(file)) GTEST_SKIP() << "no assimp-testmodels";
+  if (!fs::exists(file)) MARIONETTE_SKIP() << "no assimp-testmodels";
   Result<Model> m = load_model(file);
   ASSERT_TRUE(m.ok()) << m.error();
   for (const ClipKey& key : m->clip->keys) {
@@ -137,12 +140,12 @@ TEST(GltfTools, ImportedSkinIsWhereTheGltfSpecPutsIt) {
     skin_bone_transforms(m->skeleton, pose, bones);
     std::vector<Vec3> ours;
     skin_vertices(*m->mesh, bones, ours);
-    const test::JsonValue theirs =
+    const test::Json theirs =
         run_json((kTools / "venv/bin/python").string() + " " + kScripts + "gltf_read.py skin " +
                  file + " " + std::to_string(key.time));
-    ASSERT_EQ(theirs["positions"].size(), ours.size());
+    ASSERT_EQ(theirs.at("positions").size(), ours.size());
     for (std::size_t v = 0; v < ours.size(); ++v) {
-      const std::vector<double> p = theirs["positions"][v].numbers();
+      const std::vector<double> p = theirs.at("positions")[v].get<std::vector<double>>();
       EXPECT_LT(norm(Vec3(p[0], p[1], p[2]) - to_gltf(ours[v])), 1e-6)
           << "vertex " << v << " at " << key.time << " s";
     }

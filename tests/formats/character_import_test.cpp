@@ -3,6 +3,7 @@
 // animation key (against a reference computed here straight from assimp's scene), units and up
 // axes, every animation a clip, and bad files refused in one line.
 #include "marionette/formats/character_import.hpp"
+#include "environment_skip.hpp"
 
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
@@ -34,7 +35,7 @@ const std::string kModels = "/usr/share/assimp/models/";
     if (!std::filesystem::exists(kModels + "glTF2/simple_skin/simple_skin.gltf")) {         \
       if (const char* ci = std::getenv("CI"); ci && std::string(ci) == "true")              \
         FAIL() << "assimp-testmodels is not installed (apt-get install assimp-testmodels)"; \
-      GTEST_SKIP() << "assimp-testmodels is not installed";                                 \
+      MARIONETTE_SKIP() << "assimp-testmodels is not installed";                            \
     }                                                                                       \
   } while (0)
 

@@ -8,7 +8,7 @@
 #include <cstring>
 #include <map>
 
-#include "json_reader.hpp"
+#include "json.hpp"
 #include "marionette/formats/model_file.hpp"
 #include "marionette/kinematics/pose.hpp"
 #include "run_command.hpp"
@@ -46,22 +46,22 @@ TEST(GltfExport, NodesSkinMeshAndOneChannelPerMotion) {
   const auto doc = test::parse_json(export_text(m, &*clip, false, &summary));
   ASSERT_TRUE(doc.has_value());
   const Skeleton& s = m.skeleton;
-  EXPECT_EQ((*doc)["asset"]["version"].string, "2.0");
+  EXPECT_EQ((*doc).at("asset").at("version").get<std::string>(), "2.0");
   // one node per joint, named as it, plus the mesh's; the scene holds the root and the mesh
-  ASSERT_EQ((*doc)["nodes"].size(), static_cast<std::size_t>(s.joint_count() + 1));
+  ASSERT_EQ((*doc).at("nodes").size(), static_cast<std::size_t>(s.joint_count() + 1));
   for (int j = 0; j < s.joint_count(); ++j) {
-    const test::JsonValue& node = (*doc)["nodes"][static_cast<std::size_t>(j)];
-    EXPECT_EQ(node["name"].string, s.joint_name(j));
-    EXPECT_FALSE(node.has("rotation"));  // rest frames are world-aligned
-    const std::vector<double> t = node["translation"].numbers();
+    const test::Json& node = (*doc).at("nodes")[static_cast<std::size_t>(j)];
+    EXPECT_EQ(node.at("name").get<std::string>(), s.joint_name(j));
+    EXPECT_FALSE(node.contains("rotation"));  // rest frames are world-aligned
+    const std::vector<double> t = node.at("translation").get<std::vector<double>>();
     const Vec3 o = s.offset_in_parent(j);
     EXPECT_EQ(t, (std::vector<double>{o.x, o.z, -o.y})) << "z-up to y-up";
   }
-  EXPECT_EQ((*doc)["skins"][0]["joints"].size(), static_cast<std::size_t>(s.joint_count()));
+  EXPECT_EQ((*doc).at("skins")[0].at("joints").size(), static_cast<std::size_t>(s.joint_count()));
   // channels: rotation for revolute, spherical, free; translation for prismatic and free
   std::map<std::string, int> paths;
-  for (const test::JsonValue& c : (*doc)["animations"][0]["channels"].array)
-    ++paths[c["target"]["path"].string];
+  for (const test::Json& c : (*doc).at("animations")[0].at("channels"))
+    ++paths[c["target"]["path"].get<std::string>()];
   int rotations = 0, translations = 0;
   for (int j = 0; j < s.joint_count(); ++j) {
     const JointType t = s.joint_type(j);
@@ -72,10 +72,11 @@ TEST(GltfExport, NodesSkinMeshAndOneChannelPerMotion) {
   EXPECT_EQ(paths["translation"], translations);
   EXPECT_GT(translations, 0);
   // POSITION carries its bounds (the spec requires them); the buffer is a data: URI
-  const int position =
-      static_cast<int>((*doc)["meshes"][0]["primitives"][0]["attributes"]["POSITION"].number);
-  EXPECT_TRUE((*doc)["accessors"][static_cast<std::size_t>(position)].has("min"));
-  EXPECT_EQ((*doc)["buffers"][0]["uri"].string.rfind("data:application/octet-stream;base64,", 0),
+  const int position = static_cast<int>(
+      (*doc).at("meshes")[0].at("primitives")[0].at("attributes").at("POSITION").get<double>());
+  EXPECT_TRUE((*doc).at("accessors")[static_cast<std::size_t>(position)].contains("min"));
+  EXPECT_EQ((*doc).at("buffers")[0].at("uri").get<std::string>().rfind(
+                "data:application/octet-stream;base64,", 0),
             0u);
   EXPECT_EQ(summary.keys, static_cast<int>(clip->keys.size()));
 }
@@ -93,13 +94,14 @@ TEST(GltfExport, GlbContainer) {
   EXPECT_EQ(header[4], 0x4E4F534Au);  // "JSON"
   const auto json = test::parse_json(glb.substr(20, header[3]));
   ASSERT_TRUE(json.has_value());
-  EXPECT_FALSE((*json)["buffers"][0].has("uri"));  // the BIN chunk holds it
+  EXPECT_FALSE((*json).at("buffers")[0].contains("uri"));  // the BIN chunk holds it
   std::uint32_t bin[2];
   std::memcpy(bin, glb.data() + 20 + header[3], sizeof bin);
   EXPECT_EQ(bin[1], 0x004E4942u);  // "BIN"
-  EXPECT_EQ(bin[0],
-            static_cast<std::uint32_t>((*json)["buffers"][0]["byteLength"].number + 3) / 4 * 4);
-  EXPECT_FALSE((*json).has("animations"));  // no clip given
+  EXPECT_EQ(bin[0], static_cast<std::uint32_t>(
+                        (*json).at("buffers")[0].at("byteLength").get<double>() + 3) /
+                        4 * 4);
+  EXPECT_FALSE((*json).contains("animations"));  // no clip given
 }
 
 // Every joint's world position at every key, from a file read back by assimp (through Marionette's
@@ -156,10 +158,11 @@ TEST(GltfExport, KeysAreShiftedToStartAtZeroAndBigTurnsGetKeysBetween) {
   ASSERT_TRUE(doc.has_value());
   EXPECT_EQ(summary.time_shift, 1.0);
   EXPECT_EQ(summary.keys, 4);  // ceil(2.5 / kMaxTurnPerKey) = 3 intervals
-  const int input = static_cast<int>((*doc)["animations"][0]["samplers"][0]["input"].number);
-  const test::JsonValue& times = (*doc)["accessors"][static_cast<std::size_t>(input)];
-  EXPECT_EQ(times["min"].numbers(), std::vector<double>{0.0});
-  EXPECT_EQ(times["max"].numbers(), std::vector<double>{2.0});
+  const int input =
+      static_cast<int>((*doc).at("animations")[0].at("samplers")[0].at("input").get<double>());
+  const test::Json& times = (*doc).at("accessors")[static_cast<std::size_t>(input)];
+  EXPECT_EQ(times.at("min").get<std::vector<double>>(), std::vector<double>{0.0});
+  EXPECT_EQ(times.at("max").get<std::vector<double>>(), std::vector<double>{2.0});
 }
 
 TEST(GltfExport, RefusesWhatItCannotWrite) {

@@ -7,7 +7,7 @@
 #include <fstream>
 #include <map>
 
-#include "json_reader.hpp"
+#include "json.hpp"
 #include "marionette/formats/model_file.hpp"
 #include "marionette/formats/urdf_import.hpp"
 #include "run_command.hpp"
@@ -43,8 +43,8 @@ std::map<std::string, Mat4> reference_frames(const std::string& urdf) {
   std::map<std::string, Mat4> out;
   const auto json = test::parse_json(r.out);
   if (!json) return out;
-  for (const auto& [link, m] : json->object) {
-    const std::vector<double> v = m.numbers();
+  for (const auto& [link, m] : json->items()) {
+    const std::vector<double> v = m.template get<std::vector<double>>();
     Mat4 t(1.0);
     for (int c = 0; c < 4; ++c)
       for (int r2 = 0; r2 < 4; ++r2) t[c][r2] = v[static_cast<std::size_t>(4 * c + r2)];

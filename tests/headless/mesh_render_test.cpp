@@ -3,6 +3,7 @@
 // its animation.
 #include <gtest/gtest.h>
 
+#include "environment_skip.hpp"
 #include "marionette/formats/model_file.hpp"
 #include "marionette/media/image.hpp"
 #include "marionette/view/skin_picking.hpp"
@@ -75,7 +76,7 @@ TEST(MeshRender, TheMeshedArmsMeshesAreDrawnInTheirColours) {
 
 TEST(MeshRender, AnImportedCharacterMovesWithItsAnimation) {
   const std::string file = "/usr/share/assimp/models/X/Testwuson.X";
-  if (!std::filesystem::exists(file)) GTEST_SKIP() << "no assimp-testmodels";
+  if (!std::filesystem::exists(file)) MARIONETTE_SKIP() << "no assimp-testmodels";
   const std::string dir = test::make_temp_dir("import_render");
   const std::string camera = " --camera 60deg,15deg,3,0,0,0.4";
   const media::Image a = render("--model " + file + camera + " --time 0", dir + "/a.png");

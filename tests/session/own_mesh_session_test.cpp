@@ -7,7 +7,8 @@
 #include <filesystem>
 #include <fstream>
 
-#include "json_reader.hpp"
+#include "environment_skip.hpp"
+#include "json.hpp"
 #include "marionette/formats/json_writer.hpp"
 #include "marionette/formats/link_frames.hpp"
 #include "marionette/formats/model_file.hpp"
@@ -80,7 +81,7 @@ TEST(OwnMeshSession, TheMeshedArmShowsItsMeshesAndIsPosedThroughThem) {
 
 TEST(OwnMeshSession, AnImportedCharacterIsPosedKeyedAndUndone) {
   const std::string file = "/usr/share/assimp/models/X/Testwuson.X";
-  if (!std::filesystem::exists(file)) GTEST_SKIP() << "no assimp-testmodels";
+  if (!std::filesystem::exists(file)) MARIONETTE_SKIP() << "no assimp-testmodels";
   PosingSession session(load(file), kViewport);
   ASSERT_TRUE(session.skin_visible());
   session.set_mode(PoseMode::kInverse);
@@ -129,7 +130,8 @@ TEST(OwnMeshSession, StateJsonPinsAreInTheUrdfLinkFrame) {
   json.end_object();
   const auto doc = test::parse_json(json.str());
   ASSERT_TRUE(doc.has_value());
-  const std::vector<double> written = (*doc)["pins"][0]["body_point"].numbers();
+  const std::vector<double> written =
+      (*doc).at("pins")[0].at("body_point").get<std::vector<double>>();
   EXPECT_LT(norm(Vec3(written[0], written[1], written[2]) - tool), 1e-12);
 }
 
