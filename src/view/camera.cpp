@@ -6,8 +6,6 @@
 namespace marionette {
 namespace {
 
-// Orbit speed, radians of yaw or pitch per pixel of mouse motion.
-constexpr double kOrbitRadiansPerPixel = 0.008;
 // Factor applied to the distance per wheel step toward the target.
 constexpr double kZoomStep = 0.88;
 // Smallest framed half-extent, metres: a point-sized model still gets a usable view.
@@ -83,6 +81,9 @@ Mat4 projection_matrix(const OrbitCamera& camera, const Viewport& viewport) {
   Mat4 m(0.0);
   m[0][0] = f / viewport.aspect();
   m[1][1] = f;
+  // the shifted lens: ndc = projected + shift (clip w = -z_eye)
+  m[2][0] = -camera.shift.x;
+  m[2][1] = -camera.shift.y;
   m[2][2] = (fa + n) / (n - fa);
   m[2][3] = -1.0;
   m[3][2] = 2.0 * fa * n / (n - fa);
@@ -91,8 +92,8 @@ Mat4 projection_matrix(const OrbitCamera& camera, const Viewport& viewport) {
 
 Ray pixel_ray(const OrbitCamera& camera, const Viewport& viewport, const Vec2& pixel) {
   const double t = std::tan(0.5 * camera.fov_y);
-  const double ndc_x = 2.0 * pixel.x / viewport.width - 1.0;
-  const double ndc_y = 1.0 - 2.0 * pixel.y / viewport.height;
+  const double ndc_x = 2.0 * pixel.x / viewport.width - 1.0 - camera.shift.x;
+  const double ndc_y = 1.0 - 2.0 * pixel.y / viewport.height - camera.shift.y;
   const Vec3 d = camera.forward() + camera.right() * (ndc_x * t * viewport.aspect()) +
                  camera.up() * (ndc_y * t);
   return {camera.eye(), d / norm(d)};
@@ -106,8 +107,8 @@ Projection world_to_pixel(const OrbitCamera& camera, const Viewport& viewport,
   p.in_front = p.depth > camera.near_clip();
   if (!(p.depth > 0.0)) return p;
   const double t = std::tan(0.5 * camera.fov_y);
-  const double ndc_x = dot(v, camera.right()) / (p.depth * t * viewport.aspect());
-  const double ndc_y = dot(v, camera.up()) / (p.depth * t);
+  const double ndc_x = dot(v, camera.right()) / (p.depth * t * viewport.aspect()) + camera.shift.x;
+  const double ndc_y = dot(v, camera.up()) / (p.depth * t) + camera.shift.y;
   p.pixel = {0.5 * (ndc_x + 1.0) * viewport.width, 0.5 * (1.0 - ndc_y) * viewport.height};
   return p;
 }
@@ -125,10 +126,27 @@ bool intersect_plane(const Ray& ray, const Vec3& point, const Vec3& normal, Vec3
   return true;
 }
 
-void orbit(OrbitCamera& camera, const Vec2& delta_pixels) {
+void orbit(OrbitCamera& camera, const Vec2& delta_pixels, double min_pitch) {
   camera.yaw = std::remainder(camera.yaw + delta_pixels.x * kOrbitRadiansPerPixel, 2.0 * kPi);
-  camera.pitch = std::clamp(camera.pitch + delta_pixels.y * kOrbitRadiansPerPixel,
-                            -OrbitCamera::kMaxPitch, OrbitCamera::kMaxPitch);
+  const double lowest = std::clamp(min_pitch, -OrbitCamera::kMaxPitch, OrbitCamera::kMaxPitch);
+  const double pitch = camera.pitch + delta_pixels.y * kOrbitRadiansPerPixel;
+  // a camera already below the lowest pitch may rise but not sink further
+  camera.pitch = std::clamp(pitch, std::min(lowest, camera.pitch), OrbitCamera::kMaxPitch);
+}
+
+double floor_pitch(const OrbitCamera& camera) {
+  // eye.z = target.z + distance sin(pitch) >= clearance * distance
+  const double s = (OrbitCamera::kFloorClearance * camera.distance - camera.target.z) /
+                   std::max(camera.distance, 1e-12);
+  return std::clamp(std::asin(std::clamp(s, -1.0, 1.0)), -OrbitCamera::kMaxPitch,
+                    OrbitCamera::kMaxPitch);
+}
+
+bool keep_eye_above_floor(OrbitCamera& camera) {
+  const double lowest = floor_pitch(camera);
+  if (!(camera.pitch < lowest)) return false;
+  camera.pitch = lowest;
+  return true;
 }
 
 void pan(OrbitCamera& camera, const Viewport& viewport, const Vec2& delta_pixels) {
@@ -158,11 +176,30 @@ Aabb posed_bounds(const Skeleton& skeleton, const Pose& pose) {
 
 void frame_bounds(OrbitCamera& camera, const Viewport& viewport, const Aabb& bounds,
                   double margin) {
-  if (bounds.empty()) return;
+  const Vec2 shift = camera.shift;
+  const Vec2 at(0.5 * (shift.x + 1.0) * viewport.width, 0.5 * (1.0 - shift.y) * viewport.height);
+  frame_bounds_in(camera, viewport,
+                  {at.x - 0.5 * viewport.width, at.y - 0.5 * viewport.height,
+                   static_cast<double>(viewport.width), static_cast<double>(viewport.height)},
+                  bounds, margin);
+}
+
+Vec2 shift_to_pixel(const Viewport& viewport, const Vec2& p) {
+  return {2.0 * p.x / std::max(viewport.width, 1) - 1.0,
+          1.0 - 2.0 * p.y / std::max(viewport.height, 1)};
+}
+
+void frame_bounds_in(OrbitCamera& camera, const Viewport& viewport, const PixelRect& region,
+                     const Aabb& bounds, double margin) {
+  if (bounds.empty() || region.empty()) return;
   camera.target = bounds.center();
+  camera.shift = shift_to_pixel(viewport, region.center());
   const Vec3 f = camera.forward(), r = camera.right(), u = camera.up();
-  const double ty = std::tan(0.5 * camera.fov_y) * (1.0 - margin);
-  const double tx = ty * viewport.aspect();
+  // the region's half extents as tangents of the view angle, shrunk by the margin
+  const double ty =
+      std::tan(0.5 * camera.fov_y) * (1.0 - margin) * region.height / std::max(viewport.height, 1);
+  const double tx = std::tan(0.5 * camera.fov_y) * viewport.aspect() * (1.0 - margin) *
+                    region.width / std::max(viewport.width, 1);
   // the smallest distance at which every corner of the box is inside the (shrunk) frustum:
   // a corner at (x, y, z) in (right, up, forward) from the target needs |x| <= (d + z) tx
   double d = kMinFramedExtent / ty;
@@ -174,6 +211,20 @@ void frame_bounds(OrbitCamera& camera, const Viewport& viewport, const Aabb& bou
     d = std::max({d, std::abs(dot(v, r)) / tx - z, std::abs(dot(v, u)) / ty - z});
   }
   camera.distance = d;
+}
+
+PixelRect projected_bounds(const OrbitCamera& camera, const Viewport& viewport, const Aabb& box) {
+  if (box.empty()) return {};
+  Vec2 lo(1e300), hi(-1e300);
+  for (int c = 0; c < 8; ++c) {
+    const Vec3 corner((c & 1) ? box.hi.x : box.lo.x, (c & 2) ? box.hi.y : box.lo.y,
+                      (c & 4) ? box.hi.z : box.lo.z);
+    const Projection p = world_to_pixel(camera, viewport, corner);
+    if (!p.in_front) return {};
+    lo = glm::min(lo, p.pixel);
+    hi = glm::max(hi, p.pixel);
+  }
+  return {lo.x, lo.y, hi.x - lo.x, hi.y - lo.y};
 }
 
 }  // namespace marionette

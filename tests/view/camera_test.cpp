@@ -168,6 +168,96 @@ TEST(Camera, OrbitTurnsAboutTheTargetAndClampsPitch) {
   EXPECT_DOUBLE_EQ(c.pitch, -OrbitCamera::kMaxPitch);
 }
 
+TEST(Camera, OrbitTurnsAQuarterDegreePerPixel) {
+  OrbitCamera c = some_camera();
+  const double yaw = c.yaw, pitch = c.pitch;
+  orbit(c, {100, 0});
+  EXPECT_NEAR(c.yaw - yaw, 100 * 0.25 * kPi / 180.0, 1e-12);  // 25 degrees
+  orbit(c, {0, 40});
+  EXPECT_NEAR(c.pitch - pitch, 40 * 0.25 * kPi / 180.0, 1e-12);
+}
+
+TEST(Camera, TheFloorPitchKeepsTheEyeAboveTheFloor) {
+  OrbitCamera c;
+  c.target = {0, 0, 0.5};
+  c.distance = 3.0;
+  const double lowest = floor_pitch(c);
+  c.pitch = lowest;
+  EXPECT_NEAR(c.eye().z, OrbitCamera::kFloorClearance * c.distance, 1e-12);
+  // orbiting down stops there; below it, only with the floor's limit off
+  c.pitch = 0.3;
+  orbit(c, {0, -1e4}, floor_pitch(c));
+  EXPECT_NEAR(c.pitch, lowest, 1e-12);
+  EXPECT_GT(c.eye().z, 0.0);
+  orbit(c, {0, -40}, -OrbitCamera::kMaxPitch);
+  EXPECT_LT(c.eye().z, 0.0);
+  // a camera already below rises when asked but does not sink further
+  const double below = c.pitch;
+  orbit(c, {0, -10}, floor_pitch(c));
+  EXPECT_DOUBLE_EQ(c.pitch, below);
+  EXPECT_TRUE(keep_eye_above_floor(c));
+  EXPECT_NEAR(c.pitch, lowest, 1e-12);
+  EXPECT_FALSE(keep_eye_above_floor(c));
+}
+
+TEST(Camera, AShiftedLensMovesTheTargetAndKeepsRaysAndProjectionsConsistent) {
+  OrbitCamera c = some_camera();
+  c.shift = {0.35, -0.2};
+  // the target lands at ndc = shift
+  const Projection t = world_to_pixel(c, kViewport, c.target);
+  EXPECT_NEAR(t.pixel.x, 0.5 * (1.35) * kViewport.width, kPixelTolerance);
+  EXPECT_NEAR(t.pixel.y, 0.5 * (1.0 + 0.2) * kViewport.height, kPixelTolerance);
+  EXPECT_NEAR(shift_to_pixel(kViewport, t.pixel).x, c.shift.x, 1e-12);
+  EXPECT_NEAR(shift_to_pixel(kViewport, t.pixel).y, c.shift.y, 1e-12);
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const Mat4 vp = projection_matrix(c, kViewport) * view_matrix(c);
+  for (int i = 0; i < 50; ++i) {
+    const Vec3 p = c.target + Vec3(u(rng), u(rng), u(rng));
+    const Projection pr = world_to_pixel(c, kViewport, p);
+    ASSERT_TRUE(pr.in_front);
+    // the ray through the projected pixel passes through the point
+    EXPECT_LT(distance_to_ray(pixel_ray(c, kViewport, pr.pixel), p), 1e-9);
+    // and the GPU's matrix puts it at the same pixel
+    const glm::dvec4 clip = vp * glm::dvec4(p, 1.0);
+    EXPECT_NEAR(0.5 * (clip.x / clip.w + 1.0) * kViewport.width, pr.pixel.x, 1e-6);
+    EXPECT_NEAR(0.5 * (1.0 - clip.y / clip.w) * kViewport.height, pr.pixel.y, 1e-6);
+  }
+}
+
+TEST(Camera, ABoxFramedInARegionFitsThatRegionTightly) {
+  Aabb box;
+  box.add({-0.5, -0.2, 0.0});
+  box.add({0.7, 0.3, 2.0});
+  const PixelRect region{260.0, 0.0, 540.0, 600.0};
+  constexpr double kMargin = 0.12;
+  OrbitCamera c;
+  frame_bounds_in(c, kViewport, region, box, kMargin);
+  const PixelRect seen = projected_bounds(c, kViewport, box);
+  // inside the region shrunk by the margin about its centre, touching it on one side
+  const double mx = 0.5 * kMargin * region.width, my = 0.5 * kMargin * region.height;
+  EXPECT_GE(seen.x, region.x + mx - 1e-6);
+  EXPECT_LE(seen.x + seen.width, region.x + region.width - mx + 1e-6);
+  EXPECT_GE(seen.y, region.y + my - 1e-6);
+  EXPECT_LE(seen.y + seen.height, region.y + region.height - my + 1e-6);
+  const double spare =
+      std::min({seen.x - region.x - mx, region.x + region.width - mx - seen.x - seen.width,
+                seen.y - region.y - my, region.y + region.height - my - seen.y - seen.height});
+  EXPECT_NEAR(spare, 0.0, 1e-6);
+  // the target, the box's centre, is at the region's centre
+  const Projection centre = world_to_pixel(c, kViewport, box.center());
+  EXPECT_NEAR(centre.pixel.x, region.center().x, kPixelTolerance);
+  EXPECT_NEAR(centre.pixel.y, region.center().y, kPixelTolerance);
+}
+
+TEST(Camera, PixelRectsOverlapOnlyWithPositiveArea) {
+  const PixelRect a{0, 0, 10, 10};
+  EXPECT_TRUE(a.overlaps({5, 5, 10, 10}));
+  EXPECT_FALSE(a.overlaps({10, 0, 5, 5}));  // touching edges
+  EXPECT_FALSE(a.overlaps({}));
+  EXPECT_DOUBLE_EQ(a.area(), 100.0);
+}
+
 TEST(Camera, PanKeepsThePointAtTheTargetUnderTheCursor) {
   OrbitCamera c = some_camera();
   const Vec3 old_target = c.target;
