@@ -6,6 +6,7 @@ marionette_add_layer(kinematics
   dls.cpp
   end_effectors.cpp
   forward_kinematics.cpp
+  mirror.cpp
   jacobian.cpp
   skeleton.cpp
   solvers/ccd.cpp
