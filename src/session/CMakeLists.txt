@@ -10,6 +10,7 @@ marionette_add_layer(session
   demo_runner.cpp
   demo_script.cpp
   framing.cpp
+  joint_drag.cpp
   modes.cpp
   mouse_gestures.cpp
   pins.cpp

@@ -25,7 +25,7 @@ Animator& Animator::operator=(Animator&&) noexcept = default;
 
 void Animator::reset(const Skeleton& skeleton) {
   clip_ = make_clip(skeleton, skeleton.name());
-  revision_ = 0;
+  revision_ = last_revision_ = 0;
   playhead_ = 0.0;
   selected_key_ = -1;
   playing_ = false;
@@ -164,12 +164,12 @@ void Animator::pose_at_playhead(const Skeleton& skeleton, Pose& pose) const {
 // --- undo and redo
 
 Animator::Snapshot Animator::snapshot(const AnimatedCharacter& c) const {
-  return {clip_, c.pose.q, c.pins, selected_key_, playhead_};
+  return {clip_, c.pose.q, c.pins, selected_key_, playhead_, revision_};
 }
 
 void Animator::restore(const AnimatedCharacter& c, const Snapshot& snap) {
   clip_ = snap.clip;
-  clip_changed();
+  revision_ = snap.revision;
   selected_key_ = snap.selected_key;
   playhead_ = snap.playhead;
   playing_ = false;

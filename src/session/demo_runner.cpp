@@ -148,7 +148,7 @@ Result<void> DemoRunner::apply(const DemoAction& a, double now) {
     case DemoOp::kCameraFrame:
       running->camera_from = s.camera();
       if (a.op == DemoOp::kCameraFrame) {
-        running->camera_to = default_camera(s.model(), s.viewport());
+        running->camera_to = default_camera(s.model(), s.viewport(), s.free_area());
       } else {
         running->camera_to = s.camera();
         running->camera_to.yaw = a.yaw;

@@ -43,9 +43,30 @@ Aabb model_view_bounds(const Model& model) {
 }
 
 OrbitCamera default_camera(const Model& model, const Viewport& viewport) {
+  return default_camera(model, viewport, whole_viewport(viewport));
+}
+
+OrbitCamera default_camera(const Model& model, const Viewport& viewport, const PixelRect& region) {
   OrbitCamera camera;
-  frame_bounds(camera, viewport, model_view_bounds(model));
+  frame_bounds_in(camera, viewport, region.empty() ? whole_viewport(viewport) : region,
+                  model_view_bounds(model));
   return camera;
+}
+
+PixelRect free_area(const Viewport& viewport, const PixelRect& panel) {
+  const PixelRect whole = whole_viewport(viewport);
+  if (panel.empty()) return whole;
+  PixelRect free = whole;
+  if (viewport.width >= viewport.height) {
+    free.x = std::clamp(panel.x + panel.width, 0.0, whole.width);
+    free.width = whole.width - free.x;
+    if (free.width < kMinFreeFraction * whole.width) return whole;
+  } else {
+    free.y = std::clamp(panel.y + panel.height, 0.0, whole.height);
+    free.height = whole.height - free.y;
+    if (free.height < kMinFreeFraction * whole.height) return whole;
+  }
+  return free;
 }
 
 }  // namespace marionette

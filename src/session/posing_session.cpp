@@ -9,6 +9,7 @@
 #include "marionette/formats/model_file.hpp"
 #include "marionette/session/framing.hpp"
 #include "marionette/session/pins.hpp"
+#include "marionette/view/joint_gizmo.hpp"
 
 namespace marionette {
 
@@ -32,6 +33,28 @@ class PosingSession::GestureBridge final : public GestureTarget {
   void add_pin(const Pin& pin) override { s_.add_pin(pin); }
   void move_pin_target(int pin, const Vec3& target) override { s_.set_pin_target(pin, target); }
   void remove_pin(int pin) override { s_.remove_pin(pin); }
+  void select_pin(int pin) override { s_.select_pin(pin); }
+  bool joints_posable() const override { return !s_.walking() && !s_.playing(); }
+  int joint_at(const Vec2& pixel) const override { return s_.joint_at(pixel); }
+  int selected_arc_at(const Vec2& pixel) const override {
+    if (s_.selected_joint_ < 0) return -1;
+    return arc_near_pixel(
+        joint_limit_marks(s_.skeleton(), s_.pose(), s_.camera_, s_.viewport_, s_.selected_joint_),
+        s_.camera_, s_.viewport_, pixel);
+  }
+  const Skeleton& skeleton() const override { return s_.skeleton(); }
+  const Pose& pose() const override { return s_.pose(); }
+  int selected_joint() const override { return s_.selected_joint_; }
+  void select_joint(int joint) override { s_.select_joint(joint); }
+  void begin_joint_pose() override {
+    // the animation stops where it is: the pose is the user's now
+    if (s_.mode() == PoseMode::kForward) s_.character_.set_mode(PoseMode::kInverse);
+  }
+  void set_joint_values(const std::vector<double>& q) override {
+    s_.character_.pose().q = q;
+    forward_kinematics(s_.skeleton(), s_.character_.pose());
+  }
+  void end_joint_pose() override { s_.posed_by_hand(); }
   void begin_edit() override { s_.begin_edit(); }
   void checkpoint() override { s_.checkpoint(); }
   void end_edit() override { s_.end_edit(); }
@@ -70,6 +93,12 @@ void PosingSession::set_model(Model model) {
   frame_model();
   // the new character's skin, if the skin is shown
   if (skin_visible()) (void)set_skin_visible(true);
+  // nothing selected; its left/right pairs
+  selected_joint_ = selected_pin_ = -1;
+  Result<MirrorMap> mirror = make_mirror_map(skeleton());
+  mirror_ok_ = mirror.ok();
+  mirror_why_ = mirror_ok_ ? "" : mirror.error();
+  mirror_ = mirror_ok_ ? std::move(mirror).value() : MirrorMap{};
 }
 
 Result<void> PosingSession::load_model(const std::filesystem::path& path) {
@@ -125,10 +154,16 @@ void PosingSession::reset_pose() {
   character_.reset_pose();
 }
 
+void PosingSession::toggle_ui() {
+  ui_visible_ = !ui_visible_;
+  refresh_free_area();
+}
+
 void PosingSession::clear_pins() {
   if (walking()) return;  // the walker's pins
   if (!pins().empty()) checkpoint();
   character_.constraints().pins.clear();
+  selected_pin_ = -1;
   gestures_.pins_cleared();
   character_.clear_residual();
 }
@@ -143,6 +178,10 @@ void PosingSession::add_pin(const Pin& pin) {
 bool PosingSession::remove_pin(int index) {
   if (!erase_pin(character_.constraints().pins, index)) return false;
   gestures_.pin_removed(index);
+  if (selected_pin_ == index)
+    selected_pin_ = -1;
+  else if (selected_pin_ > index)
+    --selected_pin_;
   character_.refresh_residual();
   return true;
 }
@@ -162,19 +201,117 @@ int PosingSession::pin_at(const Vec2& pixel) const {
   return pin_near_pixel(pins(), pose(), camera_, viewport_, pixel, kPinGrabRadius);
 }
 
+int PosingSession::joint_at(const Vec2& pixel) const {
+  return joint_near_pixel(skeleton(), pose(), camera_, viewport_, pixel, kJointGrabRadius);
+}
+
+// --- the selection
+
+void PosingSession::select_joint(int joint) {
+  selected_joint_ = joint >= 0 && joint < skeleton().joint_count() ? joint : -1;
+  if (selected_joint_ >= 0) selected_pin_ = -1;
+}
+
+void PosingSession::select_pin(int pin) {
+  selected_pin_ = pin >= 0 && pin < static_cast<int>(pins().size()) ? pin : -1;
+  if (selected_pin_ >= 0) selected_joint_ = -1;
+}
+
+bool PosingSession::remove_selected_pin() {
+  if (selected_pin_ < 0 || walking() || gestures_.editing()) return false;
+  checkpoint();
+  return remove_pin(selected_pin_);
+}
+
+// --- posing by hand
+
+void PosingSession::set_dof(int k, double value) {
+  if (k < 0 || k >= skeleton().dof_count() || !std::isfinite(value) || walking()) return;
+  if (playing()) animator_.pause();
+  std::vector<double> q = pose().q;
+  q[static_cast<std::size_t>(k)] = value;
+  clamp_to_limits(skeleton(), q);
+  if (q == pose().q) return;
+  checkpoint();
+  if (mode() == PoseMode::kForward) character_.set_mode(PoseMode::kInverse);
+  character_.pose().q = std::move(q);
+  forward_kinematics(skeleton(), character_.pose());
+  posed_by_hand();
+}
+
+void PosingSession::posed_by_hand() {
+  hold_pose_with_pins();
+}
+
+Result<void> PosingSession::mirror(MirrorDirection direction) {
+  if (!mirror_ok_) {
+    status_.fail("cannot mirror: " + mirror_why_);
+    return make_error(status());
+  }
+  if (walking() || gestures_.editing()) {
+    status_.fail("cannot mirror while walking or dragging");
+    return make_error(status());
+  }
+  if (playing()) animator_.pause();
+  checkpoint();
+  if (mode() == PoseMode::kForward) character_.set_mode(PoseMode::kInverse);
+  mirror_pose(skeleton(), mirror_, direction, character_.pose().q);
+  forward_kinematics(skeleton(), character_.pose());
+  posed_by_hand();
+  status_.note(direction == MirrorDirection::kLeftToRight
+                   ? "mirrored the left side onto the right"
+                   : "mirrored the right side onto the left");
+  return {};
+}
+
 // --- the view and the mouse
 
 void PosingSession::set_viewport(const Viewport& viewport) {
-  viewport_ = {std::max(viewport.width, 1), std::max(viewport.height, 1)};
+  const Viewport v{std::max(viewport.width, 1), std::max(viewport.height, 1)};
+  if (v.width == viewport_.width && v.height == viewport_.height) return;
+  viewport_ = v;
+  refresh_free_area();
 }
 
 void PosingSession::frame_model() {
-  camera_ = default_camera(model(), viewport_);
+  if (free_area_.empty())
+    free_area_ = marionette::free_area(viewport_, ui_visible_ ? panel_ : PixelRect{});
+  camera_ = framed_camera_ = default_camera(model(), viewport_, free_area_);
 }
 
-void PosingSession::mouse_down(MouseButton button, const Vec2& pixel, bool shift) {
+void PosingSession::set_panel(const PixelRect& panel) {
+  if (panel == panel_) return;
+  panel_ = panel;
+  refresh_free_area();
+}
+
+void PosingSession::refresh_free_area() {
+  const PixelRect area = marionette::free_area(viewport_, ui_visible_ ? panel_ : PixelRect{});
+  if (area == free_area_) return;
+  const bool framed = camera_framed();
+  free_area_ = area;
+  if (framed) {
+    frame_model();
+  } else {
+    // the user's view, moved into the free part
+    camera_.shift = shift_to_pixel(viewport_, area.center());
+  }
+}
+
+bool PosingSession::camera_framed() const {
+  const OrbitCamera& a = camera_;
+  const OrbitCamera& b = framed_camera_;
+  return a.yaw == b.yaw && a.pitch == b.pitch && a.distance == b.distance && a.target == b.target &&
+         a.fov_y == b.fov_y && a.shift == b.shift;
+}
+
+PixelRect PosingSession::screen_box() const {
+  return projected_bounds(camera_, viewport_, posed_bounds(skeleton(), pose()));
+}
+
+void PosingSession::mouse_down(MouseButton button, const Vec2& pixel, const Modifiers& modifiers) {
   GestureBridge bridge(*this);
-  gestures_.mouse_down(bridge, button, pixel, shift);
+  gestures_.mouse_down(bridge, button, pixel, modifiers);
 }
 
 void PosingSession::mouse_move(const Vec2& pixel) {
@@ -195,8 +332,9 @@ void PosingSession::scroll(double wheel_steps) {
 // --- time
 
 void PosingSession::update(double dt_seconds) {
-  // autosave runs on the wall clock, not the clamped one
+  // autosave runs on the wall clock, not the clamped one, as does the message's fading
   if (clip_files_.autosave_due(dt_seconds)) flush_autosave();
+  status_.advance(dt_seconds);
   const double dt = std::isfinite(dt_seconds) ? std::clamp(dt_seconds, 0.0, kMaxTimeStep) : 0.0;
 
   // playback drives the pose in either mode, looping over the keys
@@ -210,6 +348,8 @@ void PosingSession::update(double dt_seconds) {
     camera_.target += walk_.update(dt, character_);
     return;
   }
+  // a joint posed by hand: the pose is the user's until the release
+  if (posed_joint() >= 0) return;
   // the animation, or IK steps toward the pins (keeping the COM over the support polygon)
   const std::optional<SupportBalance> support = balance_.support_settings(skeleton());
   character_.update(dt, support ? &*support : nullptr);
@@ -250,13 +390,13 @@ void PosingSession::hold_pose_with_pins() {
 }
 
 bool PosingSession::undo() {
-  if (gestures_.dragging_pin() || walking() || !animator_.undo(animated(), status_)) return false;
+  if (gestures_.editing() || walking() || !animator_.undo(animated(), status_)) return false;
   restored();
   return true;
 }
 
 bool PosingSession::redo() {
-  if (gestures_.dragging_pin() || walking() || !animator_.redo(animated(), status_)) return false;
+  if (gestures_.editing() || walking() || !animator_.redo(animated(), status_)) return false;
   restored();
   return true;
 }
@@ -265,6 +405,7 @@ void PosingSession::restored() {
   // restored pins are shown and pull only in inverse mode
   if (mode() == PoseMode::kForward && !pins().empty()) set_mode(PoseMode::kInverse);
   gestures_.forget_hovered_pin();
+  if (selected_pin_ >= static_cast<int>(pins().size())) selected_pin_ = -1;
   character_.refresh_residual();
 }
 

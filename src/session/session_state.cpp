@@ -14,6 +14,12 @@ void write_vec(JsonWriter& json, const Vec3& v) {
   json.numbers(xyz);
 }
 
+// A rectangle of window pixels, origin top left.
+void write_rect(JsonWriter& json, const PixelRect& r) {
+  json.key("x").value(r.x).key("y").value(r.y);
+  json.key("width").value(r.width).key("height").value(r.height);
+}
+
 }  // namespace
 
 void write_session_state(JsonWriter& json, const PosingSession& session) {
@@ -41,9 +47,29 @@ void write_session_state(JsonWriter& json, const PosingSession& session) {
   json.key("yaw").value(c.yaw).key("pitch").value(c.pitch).key("distance").value(c.distance);
   json.key("target");
   write_vec(json, c.target);
-  json.key("fov_y").value(c.fov_y).end_object();
+  json.key("fov_y").value(c.fov_y);
+  const double shift[2] = {c.shift.x, c.shift.y};
+  json.key("shift").numbers(shift);
+  json.key("framed").value(session.camera_framed()).end_object();
   json.key("viewport").begin_array();
   json.value(session.viewport().width).value(session.viewport().height).end_array();
+  // the panel as last drawn, the part of the window it leaves free, the character's projection
+  json.key("panel").begin_object();
+  write_rect(json, session.panel());
+  json.key("visible").value(session.ui_visible() && !session.panel().empty()).end_object();
+  json.key("free_area").begin_object();
+  write_rect(json, session.free_area());
+  json.end_object();
+  json.key("screen_box").begin_object();
+  write_rect(json, session.screen_box());
+  json.end_object();
+  json.key("ui_visible").value(session.ui_visible());
+  json.key("help_visible").value(session.help_visible());
+  // the selection
+  const int joint = session.selected_joint();
+  json.key("selected_joint").value(joint >= 0 ? session.skeleton().joint_name(joint) : "");
+  json.key("selected_pin").value(session.selected_pin());
+  json.key("can_mirror").value(session.can_mirror());
   json.key("damping").value(session.damping());
   json.key("ik_steps_per_frame").value(session.ik_steps_per_frame());
   json.key("animation_time").value(session.animation_time());
@@ -75,6 +101,8 @@ void write_session_state(JsonWriter& json, const PosingSession& session) {
   json.key("recorded_frames").value(session.recorded_frames());
   json.key("status").value(session.status());
   json.key("info").value(session.info());
+  json.key("message_age").value(session.message_age());
+  json.key("message_opacity").value(session.message_opacity());
 }
 
 }  // namespace marionette

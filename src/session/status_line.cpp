@@ -1,6 +1,8 @@
 // The session's status line and the number formats of its messages.
 #include "marionette/session/status_line.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 namespace marionette {
@@ -8,16 +10,27 @@ namespace marionette {
 void StatusLine::note(std::string message) {
   info_ = std::move(message);
   status_.clear();
+  age_ = 0.0;
 }
 
 void StatusLine::fail(std::string message) {
   status_ = std::move(message);
   info_.clear();
+  age_ = 0.0;
 }
 
 void StatusLine::clear() {
   status_.clear();
   info_.clear();
+  age_ = 0.0;
+}
+
+void StatusLine::advance(double seconds) {
+  if (std::isfinite(seconds) && seconds > 0.0) age_ += seconds;
+}
+
+double StatusLine::opacity() const {
+  return std::clamp(1.0 - (age_ - kShowSeconds) / kFadeSeconds, 0.0, 1.0);
 }
 
 std::string format_seconds(double seconds) {

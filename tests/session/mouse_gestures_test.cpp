@@ -1,11 +1,16 @@
-// The mouse gestures alone, on a fake target that records what they do: a click on a pin removes
-// it, a press on the body adds a pin and drags it in the view plane as one edit, presses that
-// cannot pin orbit or pan, and the wheel zooms within the character's limits.
+// The mouse gestures alone, on a fake target that records what they do: a press on the body adds
+// a pin and drags it in the view plane as one edit; a press near a pin (7 pixels off its centre,
+// inside its ring) grabs it and never orbits; a left click selects it and a right-click removes
+// it; a press on a joint's ring selects the joint and a drag poses it as one edit; presses that
+// cannot pin orbit (the eye above the floor unless Ctrl is held) or pan; the wheel zooms within
+// the character's limits.
 #include "marionette/session/mouse_gestures.hpp"
 
 #include <gtest/gtest.h>
 
 #include <vector>
+
+#include "test_models.hpp"
 
 namespace marionette {
 namespace {
@@ -20,6 +25,12 @@ class FakeTarget final : public GestureTarget {
   std::vector<Pin> pins;
   int begins = 0, ends = 0, checkpoints = 0;
   std::vector<int> removed;
+  int selected_pin_index = -1, selected_joint_index = -1;
+  // the joints: arm2, with one ring at `joint_pixel` for joint 1
+  Model arm = test::load_bundled("arm2.model");
+  Pose arm_pose{arm.skeleton};
+  Vec2 joint_pixel{600, 100};
+  int joint_poses_begun = 0, joint_poses_ended = 0;
 
   OrbitCamera& camera() override { return cam; }
   const Viewport& viewport() const override { return view; }
@@ -37,7 +48,7 @@ class FakeTarget final : public GestureTarget {
     PickHit hit;
     if (pixel.x >= 400.0) return hit;
     const Ray ray = pixel_ray(cam, view, pixel);
-    hit.link = 3;
+    hit.link = 2;  // arm2's forearm
     hit.p_world = ray.at(cam.distance);
     hit.p_body = Vec3(0.1, 0.2, 0.3);
     return hit;
@@ -50,6 +61,22 @@ class FakeTarget final : public GestureTarget {
     removed.push_back(pin);
     pins.erase(pins.begin() + pin);
   }
+  void select_pin(int pin) override { selected_pin_index = pin; }
+  bool joints_posable() const override { return editable; }
+  int joint_at(const Vec2& pixel) const override {
+    return glm::length(pixel - joint_pixel) <= MouseGestures::kJointGrabRadius ? 1 : -1;
+  }
+  int selected_arc_at(const Vec2&) const override { return -1; }
+  const Skeleton& skeleton() const override { return arm.skeleton; }
+  const Pose& pose() const override { return arm_pose; }
+  int selected_joint() const override { return selected_joint_index; }
+  void select_joint(int joint) override { selected_joint_index = joint; }
+  void begin_joint_pose() override { ++joint_poses_begun; }
+  void set_joint_values(const std::vector<double>& q) override {
+    arm_pose.q = q;
+    forward_kinematics(arm.skeleton, arm_pose);
+  }
+  void end_joint_pose() override { ++joint_poses_ended; }
   void begin_edit() override { ++begins; }
   void checkpoint() override { ++checkpoints; }
   void end_edit() override { ++ends; }
@@ -59,9 +86,9 @@ TEST(MouseGestures, APressOnTheBodyAddsAPinAndDragsItInTheViewPlaneAsOneEdit) {
   FakeTarget t;
   MouseGestures g;
   const Vec2 press(300, 300);
-  g.mouse_down(t, MouseButton::kLeft, press, false);
+  g.mouse_down(t, MouseButton::kLeft, press, {});
   ASSERT_EQ(t.pins.size(), 1u);
-  EXPECT_EQ(t.pins[0].link, 3);
+  EXPECT_EQ(t.pins[0].link, 2);
   EXPECT_EQ(g.dragged_pin(), 0);
   EXPECT_EQ(t.begins, 1);
   EXPECT_EQ(t.checkpoints, 1);
@@ -78,20 +105,26 @@ TEST(MouseGestures, APressOnTheBodyAddsAPinAndDragsItInTheViewPlaneAsOneEdit) {
   EXPECT_NEAR(at.y, 280.0, 1e-6);
 }
 
-TEST(MouseGestures, AClickOnAPinRemovesItADragMovesItAndRightDragOrbits) {
+TEST(MouseGestures, ALeftClickSelectsAPinARightClickRemovesItAndNeitherOrbits) {
   FakeTarget t;
   MouseGestures g;
   t.pins = {{0, Vec3(0.0), Vec3(0.0)}, {1, Vec3(0.0), Vec3(0.2, 0.0, 0.0)}};
   const Vec2 marker = world_to_pixel(t.cam, t.view, t.pins[1].target).pixel;
-  // a click within kClickSlop: removed, one checkpoint, no edit group
-  g.mouse_down(t, MouseButton::kLeft, marker, false);
+  // a left click selects it and removes nothing
+  g.mouse_down(t, MouseButton::kLeft, marker, {});
   g.mouse_up(t, MouseButton::kLeft, marker + Vec2(MouseGestures::kClickSlop - 1, 0));
+  EXPECT_TRUE(t.removed.empty());
+  EXPECT_EQ(t.selected_pin_index, 1);
+  EXPECT_EQ(t.checkpoints, 0);
+  // a right click removes it: one checkpoint, no edit group
+  g.mouse_down(t, MouseButton::kRight, marker, {});
+  g.mouse_up(t, MouseButton::kRight, marker + Vec2(MouseGestures::kClickSlop - 1, 0));
   EXPECT_EQ(t.removed, std::vector<int>{1});
   EXPECT_EQ(t.checkpoints, 1);
   EXPECT_EQ(t.begins, 0);
   // a left drag from a pin moves it (one edit), and it is not removed
   const Vec2 first = world_to_pixel(t.cam, t.view, t.pins[0].target).pixel;
-  g.mouse_down(t, MouseButton::kLeft, first, false);
+  g.mouse_down(t, MouseButton::kLeft, first, {});
   g.mouse_move(t, first + Vec2(30, 0));
   EXPECT_EQ(g.dragged_pin(), 0);
   g.mouse_up(t, MouseButton::kLeft, first + Vec2(30, 0));
@@ -99,14 +132,93 @@ TEST(MouseGestures, AClickOnAPinRemovesItADragMovesItAndRightDragOrbits) {
   EXPECT_NEAR(world_to_pixel(t.cam, t.view, t.pins[0].target).pixel.x, first.x + 30, 1e-6);
   EXPECT_EQ(t.begins, 1);
   EXPECT_EQ(t.ends, 1);
-  // a right drag from a pin orbits
+  // a right drag from a pin neither orbits nor removes it
   const Vec2 now = world_to_pixel(t.cam, t.view, t.pins[0].target).pixel;
-  const double yaw = t.cam.yaw;
-  g.mouse_down(t, MouseButton::kRight, now, false);
+  const OrbitCamera before = t.cam;
+  g.mouse_down(t, MouseButton::kRight, now, {});
   g.mouse_move(t, now + Vec2(40, 0));
   g.mouse_up(t, MouseButton::kRight, now + Vec2(40, 0));
-  EXPECT_NE(t.cam.yaw, yaw);
+  EXPECT_EQ(t.cam.yaw, before.yaw);
   EXPECT_EQ(t.pins.size(), 1u);
+}
+
+TEST(MouseGestures, APressSevenPixelsOffAPinInsideItsRingGrabsItAndDoesNotOrbit) {
+  FakeTarget t;
+  MouseGestures g;
+  t.pins = {{0, Vec3(0.0), Vec3(0.0)}};
+  const Vec2 marker = world_to_pixel(t.cam, t.view, t.pins[0].target).pixel;
+  const Vec2 press = marker + Vec2(7, 0);
+  const OrbitCamera before = t.cam;
+  g.mouse_down(t, MouseButton::kLeft, press, {});
+  g.mouse_move(t, press + Vec2(-25, 30));
+  EXPECT_EQ(g.dragged_pin(), 0);
+  g.mouse_up(t, MouseButton::kLeft, press + Vec2(-25, 30));
+  EXPECT_EQ(t.cam.yaw, before.yaw);
+  EXPECT_EQ(t.cam.pitch, before.pitch);
+  // the target moved with the cursor, keeping its 7-pixel offset from it
+  const Vec2 at = world_to_pixel(t.cam, t.view, t.pins[0].target).pixel;
+  EXPECT_NEAR(at.x, marker.x - 25, 1e-6);
+  EXPECT_NEAR(at.y, marker.y + 30, 1e-6);
+  // the grab zone reaches 4 pixels past the drawn ring
+  EXPECT_GE(MouseGestures::kPinGrabRadius, markers::kPinDrawnEdge + 4.0);
+  // while pins cannot be edited (walking, playing), a press on one still does not orbit
+  t.editable = false;
+  g.mouse_down(t, MouseButton::kLeft, at + Vec2(0, 7), {});
+  g.mouse_move(t, at + Vec2(60, 7));
+  g.mouse_up(t, MouseButton::kLeft, at + Vec2(60, 7));
+  EXPECT_EQ(t.cam.yaw, before.yaw);
+}
+
+TEST(MouseGestures, AJointsRingSelectsItAndADragPosesItAsOneEdit) {
+  FakeTarget t;
+  MouseGestures g;
+  // a click selects it
+  g.mouse_down(t, MouseButton::kLeft, t.joint_pixel + Vec2(4, 0), {});
+  g.mouse_up(t, MouseButton::kLeft, t.joint_pixel + Vec2(4, 0));
+  EXPECT_EQ(t.selected_joint_index, 1);
+  EXPECT_EQ(t.begins, 0);
+  EXPECT_EQ(t.joint_poses_begun, 0);
+  // a drag poses it: one edit, begun and ended, values changed, no pin, no orbit
+  const OrbitCamera before = t.cam;
+  g.mouse_down(t, MouseButton::kLeft, t.joint_pixel, {});
+  g.mouse_move(t, t.joint_pixel + Vec2(0, -20));
+  EXPECT_EQ(g.posed_joint(), 1);
+  EXPECT_TRUE(g.editing());
+  g.mouse_move(t, t.joint_pixel + Vec2(0, -40));
+  g.mouse_up(t, MouseButton::kLeft, t.joint_pixel + Vec2(0, -40));
+  EXPECT_EQ(g.posed_joint(), -1);
+  EXPECT_EQ(t.joint_poses_begun, 1);
+  EXPECT_EQ(t.joint_poses_ended, 1);
+  EXPECT_EQ(t.begins, 1);
+  EXPECT_EQ(t.ends, 1);
+  EXPECT_NE(t.arm_pose.q[0], 0.0);
+  EXPECT_TRUE(t.pins.empty());
+  EXPECT_EQ(t.cam.yaw, before.yaw);
+  // Ctrl on a link selects its joint instead of pinning it
+  g.mouse_down(t, MouseButton::kLeft, {300, 300}, {false, true, false});
+  g.mouse_up(t, MouseButton::kLeft, {300, 300});
+  EXPECT_EQ(t.selected_joint_index, 2);  // the forearm's elbow
+  EXPECT_TRUE(t.pins.empty());
+  // a click on empty space clears the selection
+  g.mouse_down(t, MouseButton::kLeft, {500, 500}, {});
+  g.mouse_up(t, MouseButton::kLeft, {500, 500});
+  EXPECT_EQ(t.selected_joint_index, -1);
+}
+
+TEST(MouseGestures, OrbitKeepsTheEyeAboveTheFloorUnlessCtrlIsHeld) {
+  FakeTarget t;
+  MouseGestures g;
+  t.cam.target = {0, 0, 0.3};
+  t.cam.distance = 2.0;
+  g.mouse_down(t, MouseButton::kRight, {500, 300}, {});
+  g.mouse_move(t, {500, -3000});  // far up: the eye would go under the floor
+  g.mouse_up(t, MouseButton::kRight, {500, -3000});
+  EXPECT_GT(t.cam.eye().z, 0.0);
+  EXPECT_NEAR(t.cam.pitch, floor_pitch(t.cam), 1e-12);
+  g.mouse_down(t, MouseButton::kRight, {500, 300}, {false, true, false});
+  g.mouse_move(t, {500, 200});
+  g.mouse_up(t, MouseButton::kRight, {500, 200});
+  EXPECT_LT(t.cam.eye().z, 0.0);
 }
 
 TEST(MouseGestures, PressesThatCannotPinOrbitAndShiftOrMiddlePans) {
@@ -114,7 +226,7 @@ TEST(MouseGestures, PressesThatCannotPinOrbitAndShiftOrMiddlePans) {
   MouseGestures g;
   t.editable = false;
   const double yaw = t.cam.yaw;
-  g.mouse_down(t, MouseButton::kLeft, {300, 300}, false);
+  g.mouse_down(t, MouseButton::kLeft, {300, 300}, {});
   g.mouse_move(t, {340, 300});
   g.mouse_up(t, MouseButton::kLeft, {340, 300});
   EXPECT_TRUE(t.pins.empty());
@@ -124,7 +236,7 @@ TEST(MouseGestures, PressesThatCannotPinOrbitAndShiftOrMiddlePans) {
     const Vec3 target = t.cam.target;
     const double yaw_now = t.cam.yaw;
     const MouseButton button = shift ? MouseButton::kLeft : MouseButton::kMiddle;
-    g.mouse_down(t, button, {300, 300}, shift);
+    g.mouse_down(t, button, {300, 300}, Modifiers{shift, false, false});
     g.mouse_move(t, {320, 310});
     g.mouse_up(t, button, {320, 310});
     EXPECT_GT(norm(t.cam.target - target), 0.0);
@@ -136,12 +248,12 @@ TEST(MouseGestures, PressesThatCannotPinOrbitAndShiftOrMiddlePans) {
 TEST(MouseGestures, ADragCutShortClosesItsEditAtTheNextPress) {
   FakeTarget t;
   MouseGestures g;
-  g.mouse_down(t, MouseButton::kLeft, {300, 300}, false);
+  g.mouse_down(t, MouseButton::kLeft, {300, 300}, {});
   ASSERT_EQ(t.begins, 1);
   g.cancel();  // playback took over before the release
   EXPECT_EQ(g.dragged_pin(), -1);
   EXPECT_EQ(t.ends, 0);
-  g.mouse_down(t, MouseButton::kLeft, {500, 300}, false);  // empty space: orbits
+  g.mouse_down(t, MouseButton::kLeft, {500, 300}, {});  // empty space: orbits
   EXPECT_EQ(t.ends, 1);
   g.mouse_up(t, MouseButton::kLeft, {500, 300});
   EXPECT_EQ(t.ends, 1);
@@ -152,10 +264,10 @@ TEST(MouseGestures, RemovingAnEarlierPinKeepsThePressOnTheSamePin) {
   MouseGestures g;
   t.pins = {{0, Vec3(0.0), Vec3(-0.3, 0.0, 0.0)}, {1, Vec3(0.0), Vec3(0.3, 0.0, 0.0)}};
   const Vec2 marker = world_to_pixel(t.cam, t.view, t.pins[1].target).pixel;
-  g.mouse_down(t, MouseButton::kLeft, marker, false);
+  g.mouse_down(t, MouseButton::kRight, marker, {});
   t.pins.erase(t.pins.begin());  // removed elsewhere (the panel) while pressed
   g.pin_removed(0);
-  g.mouse_up(t, MouseButton::kLeft, marker);
+  g.mouse_up(t, MouseButton::kRight, marker);
   EXPECT_EQ(t.removed, std::vector<int>{0});  // the pressed pin, now at index 0
   EXPECT_TRUE(t.pins.empty());
 }

@@ -13,7 +13,8 @@ namespace {
 
 const Viewport kViewport{800, 600};
 
-// A pixel where the skin of `link` faces the camera and is what the skin picks there.
+// A pixel where the skin of `link` faces the camera and is what the skin picks there, off the
+// joints' rings (a press there selects the joint).
 Vec2 skin_pixel_of(const PosingSession& session, int link) {
   const SkinMesh& skin = *session.skin();
   std::vector<Rigid> bones;
@@ -28,6 +29,7 @@ Vec2 skin_pixel_of(const PosingSession& session, int link) {
     const double facing = dot(n[v], glm::normalize(camera.eye() - p[v]));
     if (facing <= best) continue;
     const Vec2 at = glm::round(world_to_pixel(camera, kViewport, p[v]).pixel);
+    if (session.joint_at(at) >= 0) continue;
     if (pick_skin(skin, session.skeleton(), p, session.pose(), pixel_ray(camera, kViewport, at))
             .link != link)
       continue;

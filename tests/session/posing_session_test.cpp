@@ -123,7 +123,7 @@ TEST(PosingSession, DragMovesTheTargetInTheViewPlaneAndIkFollows) {
   EXPECT_NEAR(f.session.residual(), std::abs(target.y - start.y), 1e-3);
 }
 
-TEST(PosingSession, ClickOnAPinRemovesItAndDraggingItMovesIt) {
+TEST(PosingSession, ClickOnAPinSelectsItDraggingItMovesItAndRightClickRemovesIt) {
   ChainFixture f;
   f.session.mouse_down(MouseButton::kLeft, f.tip_pixel, false);
   f.session.mouse_up(MouseButton::kLeft, f.tip_pixel);
@@ -141,24 +141,30 @@ TEST(PosingSession, ClickOnAPinRemovesItAndDraggingItMovesIt) {
   const double s = world_per_pixel(c, kViewport, dot(before - c.eye(), c.forward()));
   EXPECT_NEAR(dot(f.session.pins()[0].target - before, c.right()), 50 * s, 1e-9);
 
-  // a click (press and release in place) on its target removes it
+  // a click (press and release in place) on its target selects it, and removes nothing
   const Vec2 target_pixel = world_to_pixel(c, kViewport, f.session.pins()[0].target).pixel;
+  f.session.select_pin(-1);
   f.session.mouse_down(MouseButton::kLeft, target_pixel, false);
   f.session.mouse_up(MouseButton::kLeft, target_pixel + Vec2(1, 1));
+  ASSERT_EQ(f.session.pins().size(), 1u);
+  EXPECT_EQ(f.session.selected_pin(), 0);
+  // a right-click removes it
+  f.session.mouse_down(MouseButton::kRight, target_pixel, false);
+  f.session.mouse_up(MouseButton::kRight, target_pixel + Vec2(1, 1));
   EXPECT_TRUE(f.session.pins().empty());
 }
 
-TEST(PosingSession, RightClickOnAPinRemovesItRightDragOrbits) {
+TEST(PosingSession, RightClickOnAPinRemovesItARightDragFromItDoesNotOrbit) {
   ChainFixture f;
   f.session.mouse_down(MouseButton::kLeft, f.tip_pixel, false);
   f.session.mouse_up(MouseButton::kLeft, f.tip_pixel);
   const double yaw = f.session.camera().yaw;
-  // right-drag starting on the pin orbits and keeps it
+  // a right-drag starting on the pin keeps it and leaves the camera
   f.session.mouse_down(MouseButton::kRight, f.tip_pixel, false);
   f.session.mouse_move(f.tip_pixel + Vec2(40, 0));
   f.session.mouse_up(MouseButton::kRight, f.tip_pixel + Vec2(40, 0));
   EXPECT_EQ(f.session.pins().size(), 1u);
-  EXPECT_NE(f.session.camera().yaw, yaw);
+  EXPECT_EQ(f.session.camera().yaw, yaw);
   // right-click on it removes it
   const Vec2 p = world_to_pixel(f.session.camera(), kViewport, f.session.pins()[0].target).pixel;
   f.session.mouse_down(MouseButton::kRight, p, false);

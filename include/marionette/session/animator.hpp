@@ -45,7 +45,9 @@ class Animator {
   // stopped, no history (the key step stays).
   void reset(const Skeleton& skeleton);
   const Clip& clip() const { return clip_; }
-  // Counts the clip's changes; a file compares it with the count it holds (clip_files.hpp).
+  // Names the clip's content: every change gives it a new number, and undo and redo bring back
+  // the number of the content they restore; a file compares it with the one it holds
+  // (clip_files.hpp). Edits of the pose or the pins alone keep it.
   long revision() const { return revision_; }
 
   // --- keys
@@ -105,6 +107,7 @@ class Animator {
     std::vector<Pin> pins;
     int selected_key = -1;
     double playhead = 0.0;
+    long revision = 0;  // the clip's revision, which undo and redo restore with it
   };
   Snapshot snapshot(const AnimatedCharacter& c) const;
   void restore(const AnimatedCharacter& c, const Snapshot& snap);
@@ -112,11 +115,14 @@ class Animator {
   // empty.
   bool step_history(std::vector<Snapshot>& from, std::vector<Snapshot>& to,
                     const AnimatedCharacter& c);
-  void clip_changed() { ++revision_; }
+  // A new clip content: a revision no other content had (undo and redo bring back old ones, so a
+  // clip undone to what was saved reads as unmodified, and a pin's undo as unchanged).
+  void clip_changed() { revision_ = ++last_revision_; }
   void playhead_after_last_key();
 
   Clip clip_;
   long revision_ = 0;
+  long last_revision_ = 0;  // the largest revision given out
   double playhead_ = 0.0;
   double key_step_ = kDefaultKeyStep;
   int selected_key_ = -1;

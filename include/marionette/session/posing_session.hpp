@@ -8,7 +8,8 @@
 //                     other solver, mode, forward-kinematics clock, IK settings, residual, skin;
 //                     one frame's forward kinematics or IK steps
 //   MouseGestures     (mouse_gestures.hpp)  press/move/release/scroll, hover, orbit/pan/zoom, the
-//                     drag plane; it acts on the session through GestureTarget
+//                     drag plane, joints posed by hand (joint_drag.hpp); it acts on the session
+//                     through GestureTarget
 //   pins              (pins.hpp)  removing and moving pins, the points they reach, the pin under
 //                     a pixel, pins holding a pose
 //   Animator          (animator.hpp)  the clip, playhead, key step, selected key, playback and
@@ -19,15 +20,18 @@
 //   RecordingControl  (recording_control.hpp)  V's folder and frame count
 //   StatusLine        (status_line.hpp)  the one line of feedback, status() or info()
 //   write_session_state (session_state.hpp)  the state JSON
-// The session itself owns the camera, the viewport, the number keys' list and the help and COM
-// toggles, and the rules between parts (what a drag, a scrub or an undo means for the mode, the
-// pins and the residual).
+//   mirror (kinematics/mirror.hpp)  the left/right pairs, M and Shift+M
+// The session itself owns the camera and its framing in the part of the viewport the window's
+// panel leaves free, the viewport, the selection (a joint or a pin), the number keys' list and the
+// UI, help and COM toggles, and the rules between parts (what a drag, a scrub or an undo means for
+// the mode, the pins and the residual).
 //
 // Mouse (mouse_gestures.hpp), in both modes: right-drag (or left-drag on empty space) orbits,
-// middle-drag or any drag with Shift pans, the wheel zooms. In inverse-kinematics mode a left
-// press on the body adds a pin at the picked point and drags its target in the view plane; a
-// press on a pin's marker drags it, a click on it removes it. In forward-kinematics mode clicks
-// only move the view.
+// middle-drag or any drag with Shift pans, the wheel zooms. A press on a joint's ring (or Ctrl on
+// a link) selects the joint and a drag poses it by hand. In inverse-kinematics mode a left press
+// on the body adds a pin at the picked point and drags its target in the view plane; a press on a
+// pin's marker selects and drags it, a right-click on it removes it (as Delete does the selected
+// pin).
 #pragma once
 
 #include <filesystem>
@@ -39,6 +43,7 @@
 #include "marionette/formats/model_list.hpp"
 #include "marionette/kinematics/balance.hpp"
 #include "marionette/kinematics/dls.hpp"
+#include "marionette/kinematics/mirror.hpp"
 #include "marionette/motion/clip.hpp"
 #include "marionette/numerics/result.hpp"
 #include "marionette/session/animator.hpp"
@@ -64,6 +69,8 @@ class PosingSession {
   static constexpr double kClickSlop = MouseGestures::kClickSlop;
   // Pixels from a pin's marker centre within which the cursor grabs that pin.
   static constexpr double kPinGrabRadius = MouseGestures::kPinGrabRadius;
+  // Pixels from a joint's centre within which the cursor grabs its ring.
+  static constexpr double kJointGrabRadius = MouseGestures::kJointGrabRadius;
   // IK steps per frame: the default and the range the window's slider allows.
   static constexpr int kDefaultIkSteps = Character::kDefaultIkSteps;
   static constexpr int kMinIkSteps = Character::kMinIkSteps;
@@ -105,7 +112,12 @@ class PosingSession {
   void reset_pose();
   void clear_pins();  // C
   bool help_visible() const { return help_visible_; }
+  void set_help_visible(bool visible) { help_visible_ = visible; }
   void toggle_help() { help_visible_ = !help_visible_; }  // H
+  // Tab: the window's panel (all of its UI) shown or hidden; the camera frames the character in
+  // what the panel leaves free (set_panel).
+  bool ui_visible() const { return ui_visible_; }
+  void toggle_ui();
   // The COM marker: the checkbox or --com, and always while balance is on.
   bool show_com() const { return show_com_ || balance() != BalanceMode::kOff; }
   void set_show_com(bool show) { show_com_ = show; }
@@ -138,11 +150,26 @@ class PosingSession {
   const OrbitCamera& camera() const { return camera_; }
   const Viewport& viewport() const { return viewport_; }
   void set_viewport(const Viewport& viewport);
-  // The default camera for this character and viewport (default_camera in camera.hpp).
+  // The default camera for this character, framing it in free_area() (framing.hpp). F and Home.
   void frame_model();
+  // The window's panel as it was last drawn, viewport pixels (empty: not drawn). When the part of
+  // the viewport it leaves free changes (a resize, a section opened or closed, Tab), the camera
+  // frames the character there again if it still has the default framing; a camera the user moved
+  // keeps its view and only its lens shift follows, so the character stays in the free part.
+  void set_panel(const PixelRect& panel);
+  const PixelRect& panel() const { return panel_; }
+  // The part of the viewport the character is framed in (free_area in framing.hpp).
+  const PixelRect& free_area() const { return free_area_; }
+  // Whether the camera is the default framing (the user has not orbited, panned or zoomed since).
+  bool camera_framed() const;
+  // The character's projected bounds now (its posed bounds' corners), viewport pixels.
+  PixelRect screen_box() const;
 
   // --- mouse (pixels from the viewport's top-left corner; mouse_gestures.hpp)
-  void mouse_down(MouseButton button, const Vec2& pixel, bool shift);
+  void mouse_down(MouseButton button, const Vec2& pixel, const Modifiers& modifiers);
+  void mouse_down(MouseButton button, const Vec2& pixel, bool shift) {
+    mouse_down(button, pixel, Modifiers{shift, false, false});
+  }
   void mouse_move(const Vec2& pixel);
   void mouse_up(MouseButton button, const Vec2& pixel);
   void mouse_leave() { gestures_.mouse_leave(); }  // the cursor left the window: nothing hovered
@@ -152,7 +179,36 @@ class PosingSession {
   int pin_at(const Vec2& pixel) const;
   int hovered_link() const { return gestures_.hovered_link(); }  // inverse mode; or -1
   int hovered_pin() const { return gestures_.hovered_pin(); }
+  int hovered_joint() const { return gestures_.hovered_joint(); }
   int dragged_pin() const { return gestures_.dragged_pin(); }
+  // The joint whose ring is nearest `pixel` within kJointGrabRadius, or -1.
+  int joint_at(const Vec2& pixel) const;
+
+  // --- the selection: one joint or one pin (a press on it selects it; a click on empty space,
+  // or another character, clears it)
+  int selected_joint() const { return selected_joint_; }  // -1 for none
+  void select_joint(int joint);
+  int selected_pin() const { return selected_pin_; }  // -1 for none
+  void select_pin(int pin);
+  // Delete: removes the selected pin (undoable); false if none is selected.
+  bool remove_selected_pin();
+
+  // --- posing joints by hand (mouse_gestures.hpp, the panel's sliders)
+  // Sets DOF k (clamped into its limits) as the selected joint's slider does: the character enters
+  // inverse mode if it was animating, and the pins hold the new pose. Group a slider's drag with
+  // begin_edit() / end_edit().
+  void set_dof(int k, double value);
+  // The joint being posed by a drag, or -1 (the IK steps wait while it is).
+  int posed_joint() const { return gestures_.posed_joint(); }
+
+  // --- mirror (M, Shift+M; kinematics/mirror.hpp)
+  // Whether the character has left/right joints to mirror (else mirror_unavailable() says why).
+  bool can_mirror() const { return mirror_ok_; }
+  const std::string& mirror_unavailable() const { return mirror_why_; }
+  // Copies one side's pose onto the other, mirrored across the sagittal plane (an undoable edit;
+  // the character enters inverse mode and the pins hold the new pose). Fails, saying why, for a
+  // character without left/right names, or while walking or playing.
+  Result<void> mirror(MirrorDirection direction);
 
   // --- time
   // One frame of dt seconds (clamped to kMaxTimeStep): playback poses the character from the
@@ -178,6 +234,10 @@ class PosingSession {
   const std::string& info() const { return status_.info(); }
   // A message from the window (a finished recording, a saved screenshot) for info().
   void set_info(std::string message) { status_.note(std::move(message)); }
+  // How much of the message line shows (1 while fresh, fading to 0 a few seconds later:
+  // status_line.hpp) and its age, seconds.
+  double message_opacity() const { return status_.opacity(); }
+  double message_age() const { return status_.age(); }
 
   // --- keyframes: K, P and the panel's timeline (animator.hpp)
   // The session's clip is for the current character (emptied when the character changes). Every
@@ -337,6 +397,10 @@ class PosingSession {
   // The clip posed the character: the pins (and a fixed COM) hold that pose.
   void pose_from_clip();
   void hold_pose_with_pins();
+  // The free area after a change of the viewport, the panel or the UI's visibility.
+  void refresh_free_area();
+  // A pose set by hand (a joint's drag or slider, a mirror): animation stops, pins hold it.
+  void posed_by_hand();
 
   Character character_;
   MouseGestures gestures_;
@@ -349,8 +413,15 @@ class PosingSession {
   ModelList model_list_;
   bool help_visible_ = false;
   bool show_com_ = false;
+  bool ui_visible_ = true;
   OrbitCamera camera_;
+  OrbitCamera framed_camera_;  // the default framing last set
   Viewport viewport_;
+  PixelRect panel_, free_area_;
+  int selected_joint_ = -1, selected_pin_ = -1;
+  MirrorMap mirror_;
+  bool mirror_ok_ = false;
+  std::string mirror_why_;
 };
 
 }  // namespace marionette
