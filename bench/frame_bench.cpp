@@ -1,12 +1,15 @@
 // marionette_frame_bench: the whole frame of the posing window, headless: the IK steps the window
 // takes for its pins (PosingSession::update) plus the draw at 800x600 (the renderer and the panel,
 // on OSMesa's llvmpipe, as `marionette render --ui` draws it), for every bundled character with
-// 10 pins whose targets are being dragged along small circles.
+// 10 pins whose targets are being dragged along small circles, and for the skinned hand and
+// humanoid (the window's S: the skin drawn by linear blend skinning, its rigid pieces as shapes),
+// whose cursor also hovers the skin every frame, as a mouse moving over the window makes it pick.
 //
 // One benchmark per character, wall time per frame (llvmpipe draws on its own threads, so the
 // CPU time of this thread would miss most of the drawing). Counters split the frame: ik_ms (the
-// solver steps) and draw_ms (draw, finish and read back the pixels, which the window does not
-// do: the window's frame is a little cheaper than this).
+// solver steps), pick_ms (the hover's picking, skinned frames only) and draw_ms (draw, finish
+// and read back the pixels, which the window does not do: the window's frame is a little cheaper
+// than this).
 #include <benchmark/benchmark.h>
 
 #include <chrono>
@@ -56,7 +59,7 @@ void add_pins(PosingSession& session) {
   }
 }
 
-void frame(benchmark::State& state, const std::filesystem::path& model_path) {
+void frame(benchmark::State& state, const std::filesystem::path& model_path, bool skinned) {
   Result<Model> model = load_model(model_path);
   if (!model) {
     state.SkipWithError(model.error().c_str());
@@ -65,6 +68,13 @@ void frame(benchmark::State& state, const std::filesystem::path& model_path) {
   const Viewport viewport{800, 600};
   PosingSession session(std::move(*model), viewport);
   session.set_mode(PoseMode::kInverse);
+  if (skinned) {
+    Result<void> shown = session.set_skin_visible(true);
+    if (!shown) {
+      state.SkipWithError(shown.error().c_str());
+      return;
+    }
+  }
   add_pins(session);
   std::vector<Vec3> start;
   for (const Pin& p : session.pins()) start.push_back(p.target);
@@ -77,7 +87,7 @@ void frame(benchmark::State& state, const std::filesystem::path& model_path) {
     return;
   }
   render::PanelStats stats;
-  double ik_ms = 0.0, draw_ms = 0.0, t = 0.0;
+  double ik_ms = 0.0, pick_ms = 0.0, draw_ms = 0.0, t = 0.0;
   long frames = 0;
   for (auto _ : state) {
     const Clock::time_point t0 = Clock::now();
@@ -89,6 +99,13 @@ void frame(benchmark::State& state, const std::filesystem::path& model_path) {
     }
     session.update(kFrameSeconds);
     const double ik = ms_since(t0);
+    // the skinned frames: the cursor moves over the character, which hovers (picks) the skin
+    const Clock::time_point tp = Clock::now();
+    if (skinned) {
+      const double a = 2.0 * M_PI * kDragTurnsPerSecond * t;
+      session.mouse_move({500.0 + 80.0 * std::cos(a), 300.0 + 80.0 * std::sin(a)});
+    }
+    const double pick = ms_since(tp);
     const Clock::time_point t1 = Clock::now();
     Result<media::Image> image = (*renderer)->render(session, /*ui=*/true, stats);
     const double draw = ms_since(t1);
@@ -98,16 +115,19 @@ void frame(benchmark::State& state, const std::filesystem::path& model_path) {
     }
     benchmark::DoNotOptimize(image->rgb.data());
     ik_ms += ik;
+    pick_ms += pick;
     draw_ms += draw;
     // the panel's figures, refreshed as the window refreshes them (the panel is redrawn then)
     if (++frames % kRefreshFrames == 0) {
       const double n = static_cast<double>(frames);
-      stats = {true, (ik_ms + draw_ms) / n, ik_ms / n, draw_ms / n, 1000.0 * n / (ik_ms + draw_ms)};
+      const double work = ik_ms + pick_ms + draw_ms;
+      stats = {true, work / n, ik_ms / n, draw_ms / n, 1000.0 * n / work};
     }
-    state.SetIterationTime((ik + draw) / 1000.0);
+    state.SetIterationTime((ik + pick + draw) / 1000.0);
   }
   const double n = static_cast<double>(state.iterations());
   state.counters["ik_ms"] = ik_ms / n;
+  state.counters["pick_ms"] = pick_ms / n;
   state.counters["draw_ms"] = draw_ms / n;
   state.counters["residual_mm"] = 1000.0 * session.residual();
 }
@@ -124,11 +144,15 @@ int main(int argc, char** argv) {
     return 1;
   }
   for (const ModelListEntry& e : list->entries) {
-    const std::string name = "frame/" + e.path.stem().string();
-    benchmark::RegisterBenchmark(name.c_str(), frame, e.path)
-        ->UseManualTime()
-        ->Unit(benchmark::kMillisecond)
-        ->MinTime(1.0);
+    const std::string stem = e.path.stem().string();
+    for (const bool skinned : {false, true}) {
+      if (skinned && stem != "hand" && stem != "humanoid") continue;
+      const std::string name = "frame/" + stem + (skinned ? "_skin" : "");
+      benchmark::RegisterBenchmark(name.c_str(), frame, e.path, skinned)
+          ->UseManualTime()
+          ->Unit(benchmark::kMillisecond)
+          ->MinTime(1.0);
+    }
   }
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;

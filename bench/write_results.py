@@ -123,13 +123,16 @@ def main():
         lines.append("bench/frame_bench.cpp: the posing window's frame, headless: 10 pins dragged along small "
                      "circles, the window's IK steps per frame (PosingSession::update), then the scene and the "
                      "panel drawn at 800x600 with 4x MSAA on OSMesa's llvmpipe and read back (the window does not "
-                     f"read back). Medians of {reps} repetitions, wall time per frame; the limit is 16 ms.\n")
-        lines.append("| character | frame (ms) | IK (ms) | draw + read back (ms) | pin error at the end (mm) |")
-        lines.append("|---|---|---|---|---|")
+                     f"read back). `_skin`: the skinned mesh drawn instead of the rigid links (the window's S), "
+                     "the cursor moving over the character so the skin is picked for its hover every frame. "
+                     f"Medians of {reps} repetitions, wall time per frame; the limit is 16 ms.\n")
+        lines.append("| character | frame (ms) | IK (ms) | hover pick (ms) | draw + read back (ms) | "
+                     "pin error at the end (mm) |")
+        lines.append("|---|---|---|---|---|---|")
         for b in frames:
             name = b["run_name"].split("/")[1]
-            lines.append(f"| {name} | {b['real_time']:.2f} | {b['ik_ms']:.3f} | {b['draw_ms']:.2f} | "
-                         f"{b['residual_mm']:.1f} |")
+            lines.append(f"| {name} | {b['real_time']:.2f} | {b['ik_ms']:.3f} | {b.get('pick_ms', 0.0):.3f} | "
+                         f"{b['draw_ms']:.2f} | {b['residual_mm']:.1f} |")
         lines.append("")
     for extra in ["memory.md"]:
         path = os.path.join(out_dir, extra)

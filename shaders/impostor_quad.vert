@@ -14,7 +14,7 @@ layout(location = 7) in vec4 i_color;  // linear RGB, highlight (0..1)
 
 uniform mat4 u_view_projection;
 uniform vec3 u_eye;        // world
-uniform vec3 u_forward;    // unit, world: the view direction
+uniform vec3 u_forward;    // world: the ray through ndc (0, 0), its component along the view 1
 uniform vec3 u_ray_right;  // world: the camera's right times tan(fov_y / 2) times the aspect
 uniform vec3 u_ray_up;     // world: the camera's up times tan(fov_y / 2)
 uniform vec2 u_viewport;   // pixels

@@ -44,6 +44,7 @@ marionette_add_test(kinematics_tests LABELS kinematics LIBS marionette_kinematic
   kinematics/end_effectors_test.cpp
   kinematics/forward_kinematics_test.cpp
   kinematics/jacobian_test.cpp
+  kinematics/mirror_test.cpp
   kinematics/skeleton_test.cpp
   kinematics/solvers_test.cpp
 )
@@ -70,6 +71,7 @@ marionette_add_test(formats_tests LABELS formats LIBS marionette_formats SOURCES
 # the camera and picking, without a GL context
 marionette_add_test(view_tests LABELS view LIBS marionette_view SOURCES
   view/camera_test.cpp
+  view/joint_gizmo_test.cpp
   view/picking_test.cpp
   view/skin_picking_test.cpp
 )
@@ -80,11 +82,13 @@ marionette_add_test(session_tests LABELS session LIBS marionette_session SOURCES
   session/demo_runner_test.cpp
   session/demo_script_test.cpp
   session/framing_test.cpp
+  session/joint_drag_test.cpp
   session/mouse_gestures_test.cpp
   session/pins_test.cpp
   session/posing_session_animator_test.cpp
   session/posing_session_skin_test.cpp
   session/posing_session_test.cpp
+  session/posing_session_view_test.cpp
 )
 target_compile_definitions(session_tests PRIVATE MARIONETTE_DEMOS_DIR="${PROJECT_SOURCE_DIR}/demos")
 # PNG files, the chart rasteriser and the ffmpeg video encoder
@@ -128,6 +132,12 @@ if(TARGET marionette_render)
   )
   target_include_directories(render_tests PRIVATE ${MARIONETTE_RENDER_PRIVATE_DIR})
 endif()
+if(TARGET marionette_ui)
+  # what the panel says, without a context (the pins line)
+  marionette_add_test(ui_tests LABELS ui LIBS marionette_ui marionette_session SOURCES
+    ui/pin_status_test.cpp
+  )
+endif()
 if(TARGET marionette_headless)
   marionette_add_gl_test(headless_tests LABELS render LIBS marionette_headless marionette_render
     marionette_ui marionette_session marionette_view marionette_media SOURCES
@@ -147,8 +157,9 @@ if(TARGET marionette_app)
   app/frame_schedule_test.cpp)
   # real windows under Xvfb: one at a time
   marionette_add_gl_test(window_e2e_tests LABELS app LOCK xvfb LIBS marionette_session
-    marionette_media marionette_view marionette_motion SOURCES app/window_e2e_test.cpp
-    app/window_skin_e2e_test.cpp app/xvfb_driver.cpp)
+    marionette_ui marionette_media marionette_view marionette_motion marionette_kinematics
+    SOURCES app/window_e2e_test.cpp app/window_posing_e2e_test.cpp app/window_skin_e2e_test.cpp
+    app/xvfb_driver.cpp)
 endif()
 
 # formatting is part of the suite, so CI checks it

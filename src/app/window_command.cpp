@@ -269,22 +269,25 @@ Command window_command() {
                      "$XDG_STATE_HOME/marionette or ~/.local/state/marionette)"});
   options.push_back({"autosave-seconds", "S", "autosave interval (default 60)"});
   options.push_back({"record-dir", "DIR", "where V puts its recordings (default: .)"});
-  return {"window",
-          "open the posing window (the default without a command)",
-          "marionette [window] [--model FILE] [--state-out FILE] [options]",
-          "Opens the posing window on a character (default: the one on number key 1).\n"
-          "Keys: 1-9 characters, Space forward/inverse kinematics, R reset pose, C clear pins,\n"
-          "K store the pose as a key at the playhead, P play/pause the clip, Ctrl+S / Ctrl+O\n"
-          "save / load the clip, Ctrl+Z undo, Ctrl+Shift+Z (or Ctrl+Y) redo, V record frames\n"
-          "(an MP4 with ffmpeg, else PNGs), B balance, G walk (bug, humanoid), arrows steer and\n"
-          "change speed, H help, Esc quit. Mouse: right-drag (or drag on empty space) orbits,\n"
-          "middle- or Shift-drag pans, the wheel zooms; in inverse-kinematics mode a click on the\n"
-          "body pins it and a drag moves the pin's target, a click on a pin removes it. The\n"
-          "panel's timeline selects, moves, re-poses and deletes keys; the clip is autosaved\n"
-          "every minute and recovered on the next start. S shows the skinned mesh (linear blend\n"
-          "skinning) instead of the rigid links; presses then pick and pin the skin.",
-          options,
-          run};
+  return {
+      "window",
+      "open the posing window (the default without a command)",
+      "marionette [window] [--model FILE] [--state-out FILE] [options]",
+      "Opens the posing window on a character (default: the one on number key 1).\n"
+      "Keys: 1-9 characters, Space forward/inverse kinematics, R reset pose, C clear pins,\n"
+      "K store the pose as a key at the playhead, P play/pause the clip, Ctrl+S / Ctrl+O\n"
+      "save / load the clip, Ctrl+Z undo, Ctrl+Shift+Z (or Ctrl+Y) redo, V record frames\n"
+      "(an MP4 with ffmpeg, else PNGs), B balance, G walk (bug, humanoid), arrows steer and\n"
+      "change speed, M / Shift+M mirror, Delete remove the selected pin, F frame, Tab hide\n"
+      "the UI, H help, Esc quit. Mouse: right-drag (or drag on empty space) orbits, middle- or\n"
+      "Shift-drag pans, the wheel zooms; a joint's ring selects the joint and a drag poses\n"
+      "it; in inverse-kinematics mode a click on the body pins it and a drag moves the pin's\n"
+      "target, a right-click on a pin removes it. The\n"
+      "panel's timeline selects, moves, re-poses and deletes keys; the clip is autosaved\n"
+      "every minute and recovered on the next start. S shows the skinned mesh (linear blend\n"
+      "skinning) instead of the rigid links; presses then pick and pin the skin.",
+      options,
+      run};
 }
 
 }  // namespace marionette::cli

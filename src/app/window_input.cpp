@@ -1,7 +1,9 @@
 // The posing window's input: GLFW's callbacks, each turned into PosingSession calls. Keys: the
 // arrows steer and change speed (held, they repeat); Ctrl+S / Ctrl+O save and load the clip,
-// Ctrl+Z / Ctrl+Shift+Z / Ctrl+Y undo and redo; every other key acts once per press. Mouse:
-// presses, releases, moves, leaving the window and the wheel, in framebuffer pixels.
+// Ctrl+Z / Ctrl+Shift+Z / Ctrl+Y undo and redo; every other key acts once per press (M mirrors
+// left onto right, Shift+M right onto left; Delete removes the selected pin; Tab hides the UI;
+// F or Home frames the character). Mouse: presses (with Shift, Ctrl and Alt), releases, moves,
+// leaving the window and the wheel, in framebuffer pixels.
 #define GLFW_INCLUDE_NONE  // GL comes from glad (gl.hpp)
 #include <GLFW/glfw3.h>
 #include <imgui.h>
@@ -81,6 +83,17 @@ void on_key(GLFWwindow* w, int key, int, int action, int mods) {
     session.toggle_skin();  // the status line says why not, if the character has no skin
   } else if (key == GLFW_KEY_H) {
     session.toggle_help();
+  } else if (key == GLFW_KEY_TAB) {
+    session.toggle_ui();
+  } else if (key == GLFW_KEY_F || key == GLFW_KEY_HOME) {
+    session.frame_model();
+  } else if (key == GLFW_KEY_DELETE || key == GLFW_KEY_BACKSPACE) {
+    session.remove_selected_pin();
+  } else if (key == GLFW_KEY_M) {
+    const bool shift = (mods & GLFW_MOD_SHIFT) != 0;
+    Result<void> mirrored =
+        session.mirror(shift ? MirrorDirection::kRightToLeft : MirrorDirection::kLeftToRight);
+    (void)mirrored;  // the status line says why not
   } else if (key == GLFW_KEY_ESCAPE) {
     glfwSetWindowShouldClose(w, GLFW_TRUE);
   }
@@ -108,7 +121,9 @@ void on_mouse_button(GLFWwindow* w, int button, int action, int mods) {
   }
   if (action == GLFW_PRESS) {
     if (!ImGui::GetIO().WantCaptureMouse)
-      s.session->mouse_down(b, s.cursor, (mods & GLFW_MOD_SHIFT) != 0);
+      s.session->mouse_down(b, s.cursor,
+                            Modifiers{(mods & GLFW_MOD_SHIFT) != 0, (mods & GLFW_MOD_CONTROL) != 0,
+                                      (mods & GLFW_MOD_ALT) != 0});
   } else if (action == GLFW_RELEASE) {
     s.session->mouse_up(b, s.cursor);  // always: a gesture never stays stuck
   }

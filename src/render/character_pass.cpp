@@ -78,7 +78,11 @@ void Renderer::Impl::draw_character(const Frame& frame) {
         const double t = std::tan(0.5 * cam.fov_y);
         const Vec3 ray_right = cam.right() * (t * scene.viewport.aspect());
         const Vec3 ray_up = cam.up() * t;
-        GL_CHECK(glUniform3f(me->uniform("u_forward"), float(f.x), float(f.y), float(f.z)));
+        // the ray through ndc is f + (ndc - shift) . (ray_right, ray_up): the shifted lens
+        // folded into the ray at ndc 0
+        const Vec3 ray_zero = f - cam.shift.x * ray_right - cam.shift.y * ray_up;
+        GL_CHECK(glUniform3f(me->uniform("u_forward"), float(ray_zero.x), float(ray_zero.y),
+                             float(ray_zero.z)));
         GL_CHECK(glUniform3f(me->uniform("u_ray_right"), float(ray_right.x), float(ray_right.y),
                              float(ray_right.z)));
         GL_CHECK(glUniform3f(me->uniform("u_ray_up"), float(ray_up.x), float(ray_up.y),

@@ -28,7 +28,8 @@ void Renderer::Impl::draw_environment(const Frame& frame) {
   const int w = frame.width, h = frame.height;
   const bool posed = frame.posed;
   const EnvironmentKey key{
-      {cam.yaw, cam.pitch, cam.distance, cam.target.x, cam.target.y, cam.target.z, cam.fov_y, 0.0},
+      {cam.yaw, cam.pitch, cam.distance, cam.target.x, cam.target.y, cam.target.z, cam.fov_y,
+       cam.shift.x, cam.shift.y},
       {w, h},
       {posed ? frame.root.x : 0.0, posed ? frame.root.y : 0.0, posed ? frame.size : 0.0}};
   if (targets.env_valid && key == env_key) return;

@@ -109,7 +109,7 @@ struct Renderer::Impl {
 
   // what the environment in targets.env_fbo was drawn for
   struct EnvironmentKey {
-    double camera[8] = {};
+    double camera[9] = {};  // yaw, pitch, distance, target, fov_y, shift
     int viewport[2] = {};
     double floor[3] = {};  // root x, root y, characteristic length; all 0 without a character
     bool operator==(const EnvironmentKey&) const = default;

@@ -16,6 +16,9 @@ Scene scene_of(const PosingSession& session) {
   s.highlight_link = session.hovered_link();
   s.skin = session.skin_visible() ? session.skin() : nullptr;
   s.hot_pin = session.dragged_pin() >= 0 ? session.dragged_pin() : session.hovered_pin();
+  s.selected_pin = s.show_pins ? session.selected_pin() : -1;
+  s.hot_joint = session.posed_joint() >= 0 ? session.posed_joint() : session.hovered_joint();
+  s.selected_joint = session.selected_joint();
   return s;
 }
 

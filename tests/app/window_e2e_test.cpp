@@ -10,6 +10,7 @@
 #include "marionette/formats/text.hpp"
 #include "marionette/media/image.hpp"
 #include "marionette/session/framing.hpp"
+#include "marionette/ui/panel.hpp"
 #include "marionette/view/picking.hpp"
 #include "run_command.hpp"
 #include "test_models.hpp"
@@ -19,6 +20,12 @@ namespace marionette {
 namespace {
 
 const Viewport kWindow{800, 600};  // the window's default size
+
+// The window's default camera: the character framed beside the panel (its width is fixed).
+OrbitCamera window_camera(const Model& m) {
+  const PixelRect panel{render::kPanelMargin, render::kPanelMargin, render::kPanelWidth, 1.0};
+  return default_camera(m, kWindow, free_area(kWindow, panel));
+}
 // Screen shots and renders of the same state: llvmpipe draws both, so they agree up to the
 // panel's frame-time text.
 constexpr int kPixelThreshold = 40;
@@ -45,7 +52,7 @@ TEST_F(WindowEndToEnd, NumberKeySpaceClickAndDragPosesTheChain) {
   const Model chain = test::load_bundled("chain10.model");
   const Skeleton& s = chain.skeleton;
   const Pose rest(s);
-  const OrbitCamera camera = default_camera(chain, kWindow);
+  const OrbitCamera camera = window_camera(chain);
   const int tip = s.find_link("link10");
   const Vec2 press =
       whole(world_to_pixel(camera, kWindow, point_world(rest, tip, {0, -0.0215, 0.12})).pixel);
@@ -54,7 +61,8 @@ TEST_F(WindowEndToEnd, NumberKeySpaceClickAndDragPosesTheChain) {
   const Vec2 release = press + Vec2(-120, 40);
 
   // 2: the chain; Space: inverse kinematics; R: the rest pose; then press on the tip and drag in
-  // steps; wait for IK; move off the window (nothing hovered); screenshot; Esc
+  // steps; wait for IK; click on empty space (nothing selected); move off the window (nothing
+  // hovered); screenshot; Esc
   std::string drag;
   constexpr int kSteps = 8;
   for (int i = 1; i <= kSteps; ++i)
@@ -76,6 +84,8 @@ TEST_F(WindowEndToEnd, NumberKeySpaceClickAndDragPosesTheChain) {
       "xdotool mousedown 1\nsleep 0.4\n" +
       drag +
       "xdotool mouseup 1\nsleep 3\n"
+      // a click on empty space clears the selection (the pin), which `render` does not draw
+      "xdotool mousemove --window $WID 780 580\nsleep 0.3\nxdotool click 1\nsleep 0.3\n"
       "xdotool mousemove 1015 760\nsleep 1\n" +
       (have_import ? "import -window $WID " + xshot + "\n" : std::string()) +
       "xdotool key Escape\n";
@@ -155,7 +165,7 @@ TEST_F(WindowEndToEnd, RightClickRemovesAPinAndTheWindowQuitsCleanly) {
   // marker, and check the state file says it is gone
   const Model chain = test::load_bundled("chain10.model");
   const Pose rest(chain.skeleton);
-  const OrbitCamera camera = default_camera(chain, kWindow);
+  const OrbitCamera camera = window_camera(chain);
   const Vec3 p_body(0, 0, 0.2);
   const Vec3 p = point_world(rest, chain.skeleton.find_link("link10"), p_body);
   const Vec2 at = whole(world_to_pixel(camera, kWindow, p).pixel);
@@ -181,7 +191,7 @@ TEST_F(WindowEndToEnd, KeysStoredWithKPlayBackInterpolatedWithP) {
   const Model chain = test::load_bundled("chain10.model");
   const Skeleton& s = chain.skeleton;
   const Pose rest(s);
-  const OrbitCamera camera = default_camera(chain, kWindow);
+  const OrbitCamera camera = window_camera(chain);
   const int tip = s.find_link("link10");
   const Vec2 press =
       whole(world_to_pixel(camera, kWindow, point_world(rest, tip, {0, -0.0215, 0.12})).pixel);

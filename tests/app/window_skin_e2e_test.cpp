@@ -8,6 +8,9 @@
 #include "json_reader.hpp"
 #include "marionette/motion/skin.hpp"
 #include "marionette/session/framing.hpp"
+#include "marionette/ui/panel.hpp"
+#include "marionette/view/joint_gizmo.hpp"
+#include "marionette/view/markers.hpp"
 #include "marionette/view/skin_picking.hpp"
 #include "run_command.hpp"
 #include "test_models.hpp"
@@ -17,6 +20,12 @@ namespace marionette {
 namespace {
 
 const Viewport kWindow{800, 600};  // the window's default size
+
+// The window's default camera: the character framed beside the panel (its width is fixed).
+OrbitCamera window_camera(const Model& m) {
+  const PixelRect panel{render::kPanelMargin, render::kPanelMargin, render::kPanelWidth, 1.0};
+  return default_camera(m, kWindow, free_area(kWindow, panel));
+}
 
 // The window tests' fixture (tests/app/xvfb_driver.hpp), its X servers numbered apart from
 // window_e2e_test.cpp's.
@@ -39,9 +48,10 @@ TEST_F(SkinWindowEndToEnd, SThenADragOnTheSkinnedHandBendsTheClickedFinger) {
   skin_bone_transforms(s, pose, bones);
   std::vector<Vec3> p, n;
   skin_vertices(*skin, bones, p, &n);
-  const OrbitCamera camera = default_camera(hand, kWindow);
+  const OrbitCamera camera = window_camera(hand);
 
-  // the press: on the ring finger's middle phalanx, where its skin faces the camera
+  // the press: on the ring finger's middle phalanx, where its skin faces the camera, off the
+  // joints' rings (a press there selects the joint)
   const int finger = s.find_link("ring_middle_phalanx");
   Vec2 press(0.0);
   PickHit grabbed;
@@ -51,6 +61,7 @@ TEST_F(SkinWindowEndToEnd, SThenADragOnTheSkinnedHandBendsTheClickedFinger) {
     const double facing = dot(n[v], glm::normalize(camera.eye() - p[v]));
     if (facing <= best) continue;
     const Vec2 at = glm::round(world_to_pixel(camera, kWindow, p[v]).pixel);
+    if (joint_near_pixel(s, pose, camera, kWindow, at, markers::kJointGrabRadius) >= 0) continue;
     const PickHit hit = pick_skin(*skin, s, p, pose, pixel_ray(camera, kWindow, at));
     if (hit.link != finger) continue;
     best = facing;

@@ -37,6 +37,11 @@ struct Scene {
   std::vector<Vec3> support;  // the support polygon's corners on the floor (balance), in order
   int highlight_link = -1;    // lifted toward white (the link under the cursor), -1 for none
   int hot_pin = -1;           // drawn larger (hovered or being dragged), -1 for none
+  int selected_pin = -1;      // drawn larger, its ring in the selection's colour
+  int hot_joint = -1;         // a joint ring drawn larger (hovered), -1 for none
+  // The selected joint: its ring in the selection's colour, its limit arcs drawn
+  // (view/joint_gizmo.hpp); -1 for none. Joints at a limit are marked in any case.
+  int selected_joint = -1;
   // When set (it must outlive draw()), the skin is drawn, deformed by the pose (linear blend
   // skinning in shaders/skin.vert), instead of the link shapes.
   const SkinMesh* skin = nullptr;
