@@ -14,6 +14,7 @@
 #include <atomic>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <string>
 
 #include "marionette/motion/skin.hpp"
@@ -33,6 +34,13 @@ constexpr double kEdgeRounding = 0.4;   // x thickness: the radius boxes' and cy
 // stops being the nearest: about the width of the fillet, so the eyes stay eyes.
 constexpr double kColorBlend = 0.3;
 constexpr double kMinColorBlend = 0.5;  // x cell: narrower would show the grid as a stair
+// A cover (hair over a head, a belt round a waist): a shape of another colour lying mostly inside
+// its link's first shape (the link's body: the models list it first). In the field it would only
+// tint the skin around it and swell the body (burying what sits on it, as the ears on the head),
+// so it stays rigid.
+constexpr double kCoverInside = 0.6;          // of its volume inside the body, at least
+constexpr double kCoverColorDistance = 0.25;  // RGB distance from the body's colour, at least
+constexpr int kCoverSamples = 10;             // grid points per axis of its box, when measuring
 
 std::atomic<std::uint64_t> g_next_serial{1};
 
@@ -126,6 +134,30 @@ Prim make_prim(const Skeleton& skeleton, int link, const Shape& shape, double bl
         world_from_shape.apply({(k & 1) ? extent.x : -extent.x, (k & 2) ? extent.y : -extent.y,
                                 (k & 4) ? extent.z : -extent.z}));
   return s;
+}
+
+// The share of `a`'s volume inside `b`, measured on a grid over a's box.
+double inside_fraction(const Prim& a, const Prim& b) {
+  int in_a = 0, in_both = 0;
+  const Vec3 size = a.bounds.hi - a.bounds.lo;
+  for (int i = 0; i < kCoverSamples; ++i)
+    for (int j = 0; j < kCoverSamples; ++j)
+      for (int k = 0; k < kCoverSamples; ++k) {
+        const Vec3 f((i + 0.5) / kCoverSamples, (j + 0.5) / kCoverSamples,
+                     (k + 0.5) / kCoverSamples);
+        const Vec3 p = a.bounds.lo + f * size;
+        if (prim_distance(a, p) > 0.0) continue;
+        ++in_a;
+        if (prim_distance(b, p) <= 0.0) ++in_both;
+      }
+  return in_a > 0 ? static_cast<double>(in_both) / in_a : 0.0;
+}
+
+// Whether shape k of `shapes` (one link's, with their prims) is a cover: another colour than the
+// link's first shape (its body, by the models' convention), lying mostly inside it.
+bool is_cover(std::span<const Shape> shapes, std::span<const Prim* const> prims, std::size_t k) {
+  if (k == 0 || norm(shapes[0].color - shapes[k].color) < kCoverColorDistance) return false;
+  return inside_fraction(*prims[k], *prims[0]) >= kCoverInside;
 }
 
 // The smooth union of a piece's shapes (sorted thickest first) at a point.
@@ -403,17 +435,20 @@ Result<SkinMesh> make_skin(const Skeleton& skeleton, const SkinOptions& options)
     }
   }
   if (builder.prims.empty()) return make_error("skin: '" + skeleton.name() + "' has no shapes");
-  // shapes the grid cannot resolve stay rigid, unless that would leave the skin empty
+  // shapes the grid cannot resolve, and covers, stay rigid, unless that would leave the skin empty
   const double cell = options.cell_fraction * skeleton.characteristic_length();
   {
     std::vector<Prim> kept;
     std::vector<std::vector<int>> kept_of_link(static_cast<std::size_t>(n));
     for (int i = 0; i < n; ++i) {
       const auto& shapes = skeleton.link(i).shapes;
+      std::vector<const Prim*> link_prims;
+      for (int index : builder.prims_of_link[static_cast<std::size_t>(i)])
+        link_prims.push_back(&builder.prims[static_cast<std::size_t>(index)]);
       for (int k = 0; k < static_cast<int>(shapes.size()); ++k) {
-        const Prim& s = builder.prims[static_cast<std::size_t>(
-            builder.prims_of_link[static_cast<std::size_t>(i)][static_cast<std::size_t>(k)])];
-        if (s.thickness < SkinOptions::kMinResolvedCells * cell) {
+        const Prim& s = *link_prims[static_cast<std::size_t>(k)];
+        if (s.thickness < SkinOptions::kMinResolvedCells * cell ||
+            is_cover(shapes, link_prims, static_cast<std::size_t>(k))) {
           mesh.rigid_shapes.push_back({i, k});
           continue;
         }
@@ -455,37 +490,56 @@ Result<SkinMesh> make_skin(const Skeleton& skeleton, const SkinOptions& options)
   mesh.piece_count = static_cast<int>(piece_root.size());
   mesh.link_count = n;
 
-  auto has_prims = [&](int link) {
-    return !builder.prims_of_link[static_cast<std::size_t>(link)].empty();
-  };
-  for (int piece = 0; piece < mesh.piece_count; ++piece) {
-    std::vector<const Prim*> shapes;
-    std::vector<int> candidates;
-    for (int i = 0; i < n; ++i) {
-      if (mesh.piece_of_link[static_cast<std::size_t>(i)] != piece) continue;
-      for (int s : builder.prims_of_link[static_cast<std::size_t>(i)])
-        shapes.push_back(&builder.prims[static_cast<std::size_t>(s)]);
-      if (has_prims(i)) candidates.push_back(i);
-      // the first links of the pieces that hang from this one
-      for (int c : skeleton.children(i))
-        if (mesh.piece_of_link[static_cast<std::size_t>(c)] != piece && has_prims(c))
-          candidates.push_back(c);
-    }
-    if (shapes.empty()) continue;
-    // the nearest ancestor with shapes that the piece hangs from
-    for (int a = skeleton.parent(piece_root[static_cast<std::size_t>(piece)]); a >= 0;
-         a = skeleton.parent(a)) {
-      if (has_prims(a)) {
-        candidates.push_back(a);
-        break;
+  // every piece polygonised into a builder's mesh on a grid of cell `c`
+  auto polygonise_pieces = [&](Builder& b, double c) {
+    auto has_prims = [&](int link) {
+      return !b.prims_of_link[static_cast<std::size_t>(link)].empty();
+    };
+    for (int piece = 0; piece < mesh.piece_count; ++piece) {
+      std::vector<const Prim*> shapes;
+      std::vector<int> candidates;
+      for (int i = 0; i < n; ++i) {
+        if (mesh.piece_of_link[static_cast<std::size_t>(i)] != piece) continue;
+        for (int s : b.prims_of_link[static_cast<std::size_t>(i)])
+          shapes.push_back(&b.prims[static_cast<std::size_t>(s)]);
+        if (has_prims(i)) candidates.push_back(i);
+        // the first links of the pieces that hang from this one
+        for (int ch : skeleton.children(i))
+          if (mesh.piece_of_link[static_cast<std::size_t>(ch)] != piece && has_prims(ch))
+            candidates.push_back(ch);
       }
+      if (shapes.empty()) continue;
+      // the nearest ancestor with shapes that the piece hangs from
+      for (int a = skeleton.parent(piece_root[static_cast<std::size_t>(piece)]); a >= 0;
+           a = skeleton.parent(a)) {
+        if (has_prims(a)) {
+          candidates.push_back(a);
+          break;
+        }
+      }
+      std::stable_sort(shapes.begin(), shapes.end(),
+                       [](const Prim* x, const Prim* y) { return x->thickness > y->thickness; });
+      b.polygonise(shapes, candidates, c);
     }
-    std::stable_sort(shapes.begin(), shapes.end(),
-                     [](const Prim* a, const Prim* b) { return a->thickness > b->thickness; });
-    builder.polygonise(shapes, candidates, cell);
-  }
+  };
+  polygonise_pieces(builder, cell);
   if (mesh.indices.empty()) return make_error("skin: '" + skeleton.name() + "' gave no surface");
   mesh.serial = g_next_serial.fetch_add(1);
+  // the coarse level: the same shapes, pieces, weights' rule and rigid shapes on a coarser grid
+  if (options.coarse_factor > 1.0) {
+    auto coarse = std::make_shared<SkinMesh>();
+    coarse->piece_of_link = mesh.piece_of_link;
+    coarse->rigid_shapes = mesh.rigid_shapes;
+    coarse->piece_count = mesh.piece_count;
+    coarse->link_count = mesh.link_count;
+    Builder b{skeleton, options, builder.prims, builder.prims_of_link, builder.link_thickness,
+              *coarse};
+    polygonise_pieces(b, cell * options.coarse_factor);
+    if (!coarse->indices.empty()) {
+      coarse->serial = g_next_serial.fetch_add(1);
+      mesh.coarse = std::move(coarse);
+    }
+  }
   return mesh;
 }
 

@@ -203,6 +203,43 @@ TEST(Skin, ShapesTooThinForTheGridStayRigid) {
   for (const auto& r : body.rigid_shapes) rigid_on_head += r[0] == head ? 1 : 0;
   EXPECT_GE(rigid_on_head, 4) << "eyes, nose, ears";
   EXPECT_FALSE(is_rigid_shape(body, head, 0)) << "the head itself is skin";
+  // a cover stays rigid: the hair (another colour, mostly inside the head)
+  const std::vector<Shape>& head_shapes = humanoid.link(head).shapes;
+  ASSERT_GE(head_shapes.size(), 2u);
+  EXPECT_GT(norm(head_shapes[1].color - head_shapes[0].color), 0.5) << "shape 1 is the hair";
+  EXPECT_TRUE(is_rigid_shape(body, head, 1)) << "the hair is a cover";
+  // and the fingers' capsules, of nearly the knuckles' colour, stay skin
+  const int middle = hand.find_link("index_middle_phalanx");
+  for (int k = 0; k < static_cast<int>(hand.link(middle).shapes.size()); ++k)
+    if (hand.link(middle).shapes[k].type == ShapeType::kCapsule)
+      EXPECT_FALSE(is_rigid_shape(skin, middle, k));
+}
+
+TEST(Skin, TheCoarseLevelHasTheSameRigidShapesAndFewerTriangles) {
+  const Skeleton& hand = bundled("hand.model").skeleton;
+  const SkinMesh& skin = skin_of("hand.model", hand);
+  ASSERT_NE(skin.coarse, nullptr);
+  const SkinMesh& coarse = *skin.coarse;
+  EXPECT_EQ(coarse.rigid_shapes, skin.rigid_shapes);
+  EXPECT_EQ(coarse.piece_of_link, skin.piece_of_link);
+  EXPECT_NEAR(coarse.cell, SkinOptions{}.coarse_factor * skin.cell, 1e-12);
+  EXPECT_LT(coarse.triangle_count(), skin.triangle_count() / 4);
+  EXPECT_GT(coarse.triangle_count(), 1000u);
+  EXPECT_NE(coarse.serial, skin.serial);
+  // the same surface: every coarse vertex within a coarse cell of the fine mesh's vertices
+  double worst = 0.0;
+  for (std::size_t v = 0; v < coarse.vertex_count(); v += 7) {
+    double nearest = 1e9;
+    for (const Vec3& p : skin.positions) nearest = std::min(nearest, norm(p - coarse.positions[v]));
+    worst = std::max(worst, nearest);
+  }
+  EXPECT_LT(worst, coarse.cell);
+  // weights as the fine mesh's: sums of 1
+  for (std::size_t v = 0; v < coarse.vertex_count(); ++v) {
+    double sum = 0.0;
+    for (double w : coarse.weights[v]) sum += w;
+    ASSERT_NEAR(sum, 1.0, 1e-9);
+  }
 }
 
 TEST(Skin, ASkeletonWithoutShapesHasNoSkin) {

@@ -13,9 +13,12 @@
 //     fillets instead of creases), polygonised by surface nets on a grid of cell
 //     cell_fraction x characteristic_length, each vertex projected onto the zero set by Newton
 //     steps; normals are the field's gradient, colours blend the nearby shapes' colours;
-//   - shapes thinner than kMinResolvedCells cells (eyes, nails) stay out of the field: the grid
-//     would blur them to smudges; they are listed in rigid_shapes, to be drawn and picked as the
-//     rigid links are, riding on their link;
+//   - shapes thinner than kMinResolvedCells cells (eyes, nails, ears) stay out of the field: the
+//     grid would blur them to smudges; so do covers, shapes of another colour lying mostly (60%)
+//     inside their link's first shape (hair over the head, a belt), which the field would only
+//     smear into a tint while swelling the head over what sits on it (the ears);
+//     they are listed in rigid_shapes, to be drawn and picked as the rigid links are, riding on
+//     their link;
 //   - weights: link b's influence on a vertex at distance d_b outside b's shapes is
 //     (1 - smoothstep(0, R_b, d_b))^2, R_b = falloff x b's thickness, over the piece's links, the
 //     link its first link hangs from and the first links of the pieces that hang from it; the
@@ -26,6 +29,7 @@
 
 #include <array>
 #include <cstdint>
+#include <memory>
 #include <span>
 #include <vector>
 
@@ -46,6 +50,10 @@ struct SkinOptions {
   static constexpr std::int64_t kMaxGridPoints = 6'000'000;
   // Shapes thinner than this many cells are left rigid (SkinMesh::rigid_shapes).
   static constexpr double kMinResolvedCells = 1.5;
+  // The coarse level of detail's grid cell / the fine one's (1 or less: none). A software
+  // rasteriser pays per triangle: this one has about a third of them, for views where the
+  // triangles are small on screen.
+  double coarse_factor = 2.6;
 };
 
 struct SkinMesh {
@@ -64,6 +72,9 @@ struct SkinMesh {
   double cell = 0.0;  // the finest grid cell used, metres
   // A number no other SkinMesh made in this process has: renderers key their uploads on it.
   std::uint64_t serial = 0;
+  // The same surface on a coarser grid (SkinOptions::coarse_factor), with the same pieces, rigid
+  // shapes and kind of weights, for drawing from afar; null if not made. Picking uses this mesh.
+  std::shared_ptr<const SkinMesh> coarse;
 
   std::size_t vertex_count() const { return positions.size(); }
   std::size_t triangle_count() const { return indices.size() / 3; }
