@@ -3,7 +3,7 @@
 // skin.vert.
 in vec3 v_world;
 in vec3 v_normal;
-in vec3 v_color;       // sRGB, 0..1
+in vec3 v_color;       // linear RGB (skin.vert converts the vertex colours)
 in float v_highlight;  // 0..1
 
 out vec4 frag_color;
@@ -11,5 +11,5 @@ out vec4 frag_color;
 #include "lighting.glsl"
 
 void main() {
-  frag_color = vec4(shade(v_world, normalize(v_normal), pow(v_color, vec3(2.2)), v_highlight), 1.0);
+  frag_color = vec4(shade(v_world, normalize(v_normal), v_color, v_highlight), 1.0);
 }

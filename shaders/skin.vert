@@ -19,7 +19,7 @@ uniform int u_highlight_bone;  // the link under the cursor, -1 for none
 
 out vec3 v_world;
 out vec3 v_normal;
-out vec3 v_color;
+out vec3 v_color;  // linear RGB
 out float v_highlight;
 
 void main() {
@@ -30,7 +30,7 @@ void main() {
   mat3 cofactor = mat3(cross(r[1], r[2]), cross(r[2], r[0]), cross(r[0], r[1]));
   v_world = world.xyz;
   v_normal = normalize(cofactor * a_normal);
-  v_color = a_color;
+  v_color = pow(a_color, vec3(2.2));  // per vertex: llvmpipe pays for pow per pixel
   // lifted toward white as much as the hovered link owns the vertex
   v_highlight = dot(a_weights, vec4(equal(ivec4(a_bones), ivec4(u_highlight_bone))));
   gl_Position = u_view_projection * world;

@@ -1,5 +1,6 @@
 // The character pass: the link shapes (instanced meshes, ray-cast spheres, ellipsoids and
 // capsules) and the skin (linear blend skinning on the GPU), lit, into the multisampled target.
+#include <algorithm>
 #include <cmath>
 #include <glm/gtc/type_ptr.hpp>
 
@@ -10,15 +11,32 @@ namespace {
 
 // the skin reaches a little beyond the link shapes (fillets at the joints), characteristic lengths
 constexpr double kSkinBoundsMargin = 0.03;
+// The skin's coarse level is drawn while its grid cells are smaller than this on screen, pixels:
+// at the default framing the fine level's triangles are a pixel or two each, and llvmpipe pays
+// per triangle (the skinned hand's frame: 55k triangles cost about five times its rigid one's
+// drawing). The coarse cells are 8.0 px (hand) and 6.4 px (humanoid) at the default framing at
+// 800x600, clear of this; at 12 px its fingers' outlines start to look lumpy.
+constexpr double kCoarseCellPixels = 10.0;
 
 }  // namespace
 
 void Renderer::Impl::upload_skin(const Frame& frame) {
   const Scene& scene = frame.scene;
-  if (!skin_gpu || skin_gpu->serial() != scene.skin->serial)
-    skin_gpu = std::make_unique<SkinGpu>(*scene.skin);
+  // the level of detail: the coarse mesh while its cells are small at the character's depth
+  const SkinMesh* coarse = scene.skin->coarse.get();
+  bool use_coarse = false;
+  if (coarse) {
+    const OrbitCamera& cam = scene.camera;
+    const Vec3 c = posed_bounds(*scene.skeleton, *scene.pose).center();
+    const double depth = std::max(dot(c - cam.eye(), cam.forward()), cam.near_clip());
+    use_coarse = coarse->cell / world_per_pixel(cam, scene.viewport, depth) < kCoarseCellPixels;
+  }
+  const SkinMesh& mesh = use_coarse ? *coarse : *scene.skin;
+  std::unique_ptr<SkinGpu>& gpu = use_coarse ? skin_gpu_coarse : skin_gpu;
+  if (!gpu || gpu->serial() != mesh.serial) gpu = std::make_unique<SkinGpu>(mesh);
   skin_bone_transforms(*scene.skeleton, *scene.pose, bones);
-  skin_gpu->set_bones(bones);
+  gpu->set_bones(bones);
+  skin_drawn = gpu.get();
 }
 
 Aabb Renderer::Impl::character_bounds(const Frame& frame) const {
@@ -59,7 +77,7 @@ void Renderer::Impl::draw_character(const Frame& frame) {
     GL_CHECK(glUniform3f(me->uniform("u_fill_dir"), float(fill.x), float(fill.y), float(fill.z)));
     if (me == &skin) {
       GL_CHECK(glUniform1i(me->uniform("u_highlight_bone"), scene.highlight_link));
-      skin_gpu->draw(1);
+      skin_drawn->draw(1);
     } else if (me == &mesh) {
       shapes->draw(1);
     } else {

@@ -67,6 +67,7 @@ void leave_plain_state(unsigned target_framebuffer, int w, int h) {
 
 Renderer::Impl::~Impl() {
   skin_gpu.reset();
+  skin_gpu_coarse.reset();
   shapes.reset();
   targets.release();
   if (empty_vao) glDeleteVertexArrays(1, &empty_vao);

@@ -96,9 +96,11 @@ struct Renderer::Impl {
   Program overlay;
   Program composite, composite_single;
 
-  std::unique_ptr<SkinGpu> skin_gpu;   // the last skin drawn, uploaded
-  std::vector<Rigid> bones;            // its bone transforms, per frame
-  std::unique_ptr<ShapeBatch> shapes;  // the link shapes, instanced
+  std::unique_ptr<SkinGpu> skin_gpu;         // the last skin drawn, uploaded
+  std::unique_ptr<SkinGpu> skin_gpu_coarse;  // its coarse level of detail, when drawn
+  const SkinGpu* skin_drawn = nullptr;       // the level drawn this frame
+  std::vector<Rigid> bones;                  // its bone transforms, per frame
+  std::unique_ptr<ShapeBatch> shapes;        // the link shapes, instanced
   Mesh floor_quad;
   GLuint empty_vao = 0, overlay_vao = 0, overlay_vbo = 0, composite_vao = 0, composite_vbo = 0;
   GLuint shadow_fbo = 0, shadow_map = 0;
@@ -138,7 +140,8 @@ struct Renderer::Impl {
   void draw_floor_shadows(const Frame& frame, const FloorShadow& shadow);
 
   // character_pass.cpp
-  // Uploads the skin if it is a new one, and its bones for this pose.
+  // Chooses the skin's level of detail for this view (the coarse one while its cells are smaller
+  // than kCoarseCellPixels on screen), uploads it if it is a new one, and its bones for this pose.
   void upload_skin(const Frame& frame);
   // The box the character's shapes (or skin) fill.
   Aabb character_bounds(const Frame& frame) const;

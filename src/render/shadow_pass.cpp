@@ -23,6 +23,13 @@ constexpr float kBlobStrength = 0.35f;  // darkening of the soft contact shadow 
 // kBlobStrength * exp(-2.5 * 1.5^2) = 0.1% (a third of a level of 255)
 constexpr double kBlobReach = 1.5;
 
+// Whether any link has a shape.
+bool has_shapes(const Skeleton& skeleton) {
+  for (int i = 0; i < skeleton.link_count(); ++i)
+    if (!skeleton.link(i).shapes.empty()) return true;
+  return false;
+}
+
 }  // namespace
 
 bool Renderer::Impl::create_shadow_map() {
@@ -76,17 +83,22 @@ FloorShadow Renderer::Impl::draw_shadow_map(const Frame& frame, const Aabb& boun
   GL_CHECK(glEnable(GL_BLEND));
   GL_CHECK(glBlendEquation(GL_MAX));
   GL_CHECK(glBlendFunc(GL_ONE, GL_ONE));
-  // the skin's pass (skinned), then the shapes' (all of them, or the skin's rigid ones)
-  const bool skinned = frame.skinned, with_shapes = frame.shapes;
-  if (with_shapes) shapes->collect(scene, /*lit=*/false, skinned ? scene.skin : nullptr);
-  for (const Program* sh : {skinned ? &skin_shadow : nullptr, with_shapes ? &shadow : nullptr,
-                            with_shapes ? &shadow_splat : nullptr}) {
+  // the shapes' shadows; a skin made from the link shapes casts theirs (its smooth union of them,
+  // flattened and blurred, is the same shadow), which costs a few hundred primitives where the
+  // skin's own would cost its tens of thousands of triangles four times over (on llvmpipe, 75
+  // of the skinned hand's 200 ms frame); a skin without shapes casts its own
+  const bool own_skin_shadow = frame.skinned && !has_shapes(*scene.skeleton);
+  const bool with_shapes = !own_skin_shadow || frame.shapes;
+  if (with_shapes) shapes->collect(scene, /*lit=*/false, own_skin_shadow ? scene.skin : nullptr);
+  for (const Program* sh :
+       {own_skin_shadow ? &skin_shadow : nullptr, with_shapes ? &shadow : nullptr,
+        with_shapes ? &shadow_splat : nullptr}) {
     if (!sh) continue;
     GL_CHECK(glUseProgram(sh->id()));
     GL_CHECK(glUniformMatrix4fv(sh->uniform("u_map_from_world"), 1, GL_FALSE, glm::value_ptr(mf)));
     GL_CHECK(glUniform2fv(sh->uniform("u_slopes"), kShadowPasses, slopes));
     if (sh == &skin_shadow)
-      skin_gpu->draw(kShadowPasses);
+      skin_drawn->draw(kShadowPasses);
     else if (sh == &shadow)
       shapes->draw(kShadowPasses);
     else
