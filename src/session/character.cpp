@@ -27,6 +27,7 @@ void Character::set_model(Model model) {
   animation_time_ = 0.0;
   residual_ = 0.0;
   skin_.reset();
+  skinned_.valid = false;
 }
 
 void Character::set_mode(PoseMode mode) {
@@ -164,6 +165,7 @@ Result<void> Character::set_skin_visible(bool visible) {
       return make_error(made.error());
     }
     skin_ = std::make_unique<SkinMesh>(std::move(made).value());
+    skinned_.valid = false;
   }
   skin_visible_ = visible;
   return {};
@@ -172,11 +174,16 @@ Result<void> Character::set_skin_visible(bool visible) {
 PickHit Character::pick(const OrbitCamera& camera, const Viewport& viewport,
                         const Vec2& pixel) const {
   if (!skin_visible_ || !skin_) return pick_pixel(model_->skeleton, pose_, camera, viewport, pixel);
-  std::vector<Rigid> bones;
-  std::vector<Vec3> positions;
-  skin_bone_transforms(model_->skeleton, pose_, bones);
-  skin_vertices(*skin_, bones, positions);
-  return pick_skin(*skin_, model_->skeleton, positions, pose_, pixel_ray(camera, viewport, pixel));
+  // the skinned triangles and their chunks' boxes, again only when the pose changed
+  if (!skinned_.valid || skinned_.q != pose_.q) {
+    skin_bone_transforms(model_->skeleton, pose_, skinned_.bones);
+    skin_vertices(*skin_, skinned_.bones, skinned_.positions);
+    skin_chunk_bounds(*skin_, skinned_.positions, skinned_.chunk_bounds);
+    skinned_.q = pose_.q;
+    skinned_.valid = true;
+  }
+  return pick_skin(*skin_, model_->skeleton, skinned_.positions, skinned_.chunk_bounds, pose_,
+                   pixel_ray(camera, viewport, pixel));
 }
 
 std::string model_stem(const Model& model) {

@@ -1,6 +1,7 @@
 // Picking on the skinned surface (skin_picking.hpp). Rays meet triangles by Moller-Trumbore.
 #include "marionette/view/skin_picking.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -10,10 +11,44 @@ namespace {
 // |det| below this (metres^2 times the ray's unit length) counts as a ray parallel to a triangle.
 constexpr double kParallelDet = 1e-18;
 
+// Whether the ray meets the box (slabs), at a distance of at most `far`.
+bool ray_meets_box(const Ray& ray, const Aabb& box, double far) {
+  double t0 = 0.0, t1 = far;
+  for (int a = 0; a < 3; ++a) {
+    const double d = ray.direction[a], o = ray.origin[a];
+    if (std::abs(d) < 1e-300) {
+      if (o < box.lo[a] || o > box.hi[a]) return false;
+      continue;
+    }
+    double ta = (box.lo[a] - o) / d, tb = (box.hi[a] - o) / d;
+    if (ta > tb) std::swap(ta, tb);
+    t0 = std::max(t0, ta);
+    t1 = std::min(t1, tb);
+    if (t0 > t1) return false;
+  }
+  return true;
+}
+
 }  // namespace
+
+void skin_chunk_bounds(const SkinMesh& skin, std::span<const Vec3> positions,
+                       std::vector<Aabb>& bounds) {
+  const std::size_t triangles = skin.triangle_count();
+  bounds.assign((triangles + kSkinPickChunk - 1) / kSkinPickChunk, Aabb{});
+  for (std::size_t t = 0; t < triangles; ++t) {
+    Aabb& box = bounds[t / kSkinPickChunk];
+    for (int c = 0; c < 3; ++c)
+      box.add(positions[skin.indices[3 * t + static_cast<std::size_t>(c)]]);
+  }
+}
 
 PickHit pick_skin(const SkinMesh& skin, const Skeleton& skeleton, std::span<const Vec3> positions,
                   const Pose& pose, const Ray& ray_world) {
+  return pick_skin(skin, skeleton, positions, {}, pose, ray_world);
+}
+
+PickHit pick_skin(const SkinMesh& skin, const Skeleton& skeleton, std::span<const Vec3> positions,
+                  std::span<const Aabb> chunk_bounds, const Pose& pose, const Ray& ray_world) {
   // the shapes drawn rigidly, where they are the nearest of all shapes
   PickHit rigid;
   if (!skin.rigid_shapes.empty()) {
@@ -25,7 +60,14 @@ PickHit pick_skin(const SkinMesh& skin, const Skeleton& skeleton, std::span<cons
   double best_u = 0.0, best_v = 0.0;
   const Vec3& o = ray_world.origin;
   const Vec3& d = ray_world.direction;
+  const std::size_t chunk_indices = 3 * kSkinPickChunk;
   for (std::size_t t = 0; t + 2 < skin.indices.size(); t += 3) {
+    // whole chunks the ray misses (or meets only beyond the best hit) are skipped
+    if (!chunk_bounds.empty() && t % chunk_indices == 0 &&
+        !ray_meets_box(ray_world, chunk_bounds[t / chunk_indices], best_t)) {
+      t += chunk_indices - 3;
+      continue;
+    }
     const Vec3& a = positions[skin.indices[t]];
     const Vec3& b = positions[skin.indices[t + 1]];
     const Vec3& c = positions[skin.indices[t + 2]];

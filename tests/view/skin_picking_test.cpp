@@ -85,5 +85,37 @@ TEST(SkinPicking, PickingOnTheSkinReturnsTheFingerUnderTheRay) {
   EXPECT_FALSE(pick_skin(skin, s, p, pose, away).hit());
 }
 
+TEST(SkinPicking, ChunkedPickingGivesTheSameAnswerAsTestingEveryTriangle) {
+  const Model& hand = hand_model();
+  const Skeleton& s = hand.skeleton;
+  const SkinMesh& skin = skin_of("hand.model", s);
+  Pose pose(s);
+  pose.q = test::animated_q(hand, 0.7);
+  forward_kinematics(s, pose);
+  std::vector<Rigid> bones;
+  skin_bone_transforms(s, pose, bones);
+  std::vector<Vec3> p;
+  skin_vertices(skin, bones, p);
+  std::vector<Aabb> chunks;
+  skin_chunk_bounds(skin, p, chunks);
+  ASSERT_EQ(chunks.size(), (skin.triangle_count() + kSkinPickChunk - 1) / kSkinPickChunk);
+  // rays from a camera in front through a grid over the hand: hits and misses
+  OrbitCamera camera;
+  frame_bounds(camera, {800, 600}, posed_bounds(s, pose));
+  int hits = 0;
+  for (int y = 0; y < 600; y += 12)
+    for (int x = 0; x < 800; x += 12) {
+      const Ray ray = pixel_ray(camera, {800, 600}, {x + 0.5, y + 0.5});
+      const PickHit all = pick_skin(skin, s, p, pose, ray);
+      const PickHit chunked = pick_skin(skin, s, p, chunks, pose, ray);
+      ASSERT_EQ(all.link, chunked.link) << x << ", " << y;
+      if (all.hit()) {
+        ++hits;
+        EXPECT_EQ(all.distance, chunked.distance);
+      }
+    }
+  EXPECT_GT(hits, 100);
+}
+
 }  // namespace
 }  // namespace marionette

@@ -15,6 +15,7 @@
 #include "marionette/formats/model.hpp"
 #include "marionette/kinematics/balance.hpp"
 #include "marionette/kinematics/dls.hpp"
+#include "marionette/numerics/aabb.hpp"
 #include "marionette/numerics/result.hpp"
 #include "marionette/session/modes.hpp"
 #include "marionette/view/camera.hpp"
@@ -127,6 +128,16 @@ class Character {
   double residual_ = 0.0;
   bool skin_visible_ = false;
   std::unique_ptr<SkinMesh> skin_;
+  // the skin as last skinned for picking, and for which pose: a hover on a still pose (the mouse
+  // moving over the character) picks without skinning it again
+  struct SkinnedForPicking {
+    std::vector<double> q;
+    std::vector<Rigid> bones;
+    std::vector<Vec3> positions;
+    std::vector<Aabb> chunk_bounds;
+    bool valid = false;
+  };
+  mutable SkinnedForPicking skinned_;
 };
 
 // The character's name in file names: the file stem of its model's source, or its skeleton's name
