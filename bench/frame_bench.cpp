@@ -87,6 +87,12 @@ void frame(benchmark::State& state, const std::filesystem::path& model_path, boo
     return;
   }
   render::PanelStats stats;
+  // one frame untimed: the first one compiles the shaders and uploads the meshes (the skin's
+  // levels of detail among them), which a window pays once at its start, not per frame
+  if (Result<media::Image> first = (*renderer)->render(session, /*ui=*/true, stats); !first) {
+    state.SkipWithError(first.error().c_str());
+    return;
+  }
   double ik_ms = 0.0, pick_ms = 0.0, draw_ms = 0.0, t = 0.0;
   long frames = 0;
   for (auto _ : state) {
