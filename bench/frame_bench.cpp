@@ -9,12 +9,15 @@
 // CPU time of this thread would miss most of the drawing). Counters split the frame: ik_ms (the
 // solver steps), pick_ms (the hover's picking, skinned frames only) and draw_ms (draw, finish
 // and read back the pixels, which the window does not do: the window's frame is a little cheaper
-// than this).
+// than this), and cpu_ms, the process's CPU time per frame over all its threads (llvmpipe's
+// included): the work a frame takes, which other programs loading the machine change less than
+// the wall time.
 #include <benchmark/benchmark.h>
 
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <ctime>
 #include <memory>
 #include <string>
 #include <vector>
@@ -38,6 +41,13 @@ const long kRefreshFrames = std::lround(render::PanelStats::kRefreshSeconds / kF
 
 double ms_since(Clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
+
+// The CPU time this process has used, over all its threads, milliseconds.
+double process_cpu_ms() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return 1e3 * static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_nsec);
 }
 
 // Pins on the links that move, spread over them, at the links' centres of mass; targets start
@@ -95,6 +105,7 @@ void frame(benchmark::State& state, const std::filesystem::path& model_path, boo
   }
   double ik_ms = 0.0, pick_ms = 0.0, draw_ms = 0.0, t = 0.0;
   long frames = 0;
+  const double cpu0 = process_cpu_ms();
   for (auto _ : state) {
     const Clock::time_point t0 = Clock::now();
     t += kFrameSeconds;
@@ -132,6 +143,7 @@ void frame(benchmark::State& state, const std::filesystem::path& model_path, boo
     state.SetIterationTime((ik + pick + draw) / 1000.0);
   }
   const double n = static_cast<double>(state.iterations());
+  state.counters["cpu_ms"] = (process_cpu_ms() - cpu0) / n;
   state.counters["ik_ms"] = ik_ms / n;
   state.counters["pick_ms"] = pick_ms / n;
   state.counters["draw_ms"] = draw_ms / n;
