@@ -18,24 +18,33 @@ void skin_bone_transforms(const Skeleton& skeleton, const Pose& pose, std::vecto
   }
 }
 
+Vec3 skin_position(const SkinMesh& skin, std::span<const Rigid> bones, std::size_t v) {
+  const Vec3& p = skin.positions[v];
+  Vec3 moved(0.0);
+  for (int k = 0; k < kSkinInfluences; ++k) {
+    const double w = skin.weights[v][static_cast<std::size_t>(k)];
+    if (w == 0.0) continue;
+    const Rigid& t = bones[static_cast<std::size_t>(skin.bones[v][static_cast<std::size_t>(k)])];
+    moved += w * (t.apply(p) - p);
+  }
+  return p + moved;
+}
+
 void skin_vertices(const SkinMesh& skin, std::span<const Rigid> bones, std::vector<Vec3>& positions,
                    std::vector<Vec3>* normals) {
   const std::size_t n = skin.vertex_count();
   positions.resize(n);
   if (normals) normals->resize(n);
   for (std::size_t v = 0; v < n; ++v) {
-    const Vec3& p = skin.positions[v];
-    Vec3 moved(0.0);
-    Mat3 m(0.0);
-    for (int k = 0; k < kSkinInfluences; ++k) {
-      const double w = skin.weights[v][static_cast<std::size_t>(k)];
-      if (w == 0.0) continue;
-      const Rigid& t = bones[static_cast<std::size_t>(skin.bones[v][static_cast<std::size_t>(k)])];
-      moved += w * (t.apply(p) - p);
-      if (normals) m += w * t.rotation;
-    }
-    positions[v] = p + moved;
+    positions[v] = skin_position(skin, bones, v);
     if (normals) {
+      Mat3 m(0.0);
+      for (int k = 0; k < kSkinInfluences; ++k) {
+        const double w = skin.weights[v][static_cast<std::size_t>(k)];
+        if (w == 0.0) continue;
+        m += w *
+             bones[static_cast<std::size_t>(skin.bones[v][static_cast<std::size_t>(k)])].rotation;
+      }
       const Mat3 cof(cross(m[1], m[2]), cross(m[2], m[0]), cross(m[0], m[1]));
       const Vec3 nn = cof * skin.normals[v];
       const double l = norm(nn);

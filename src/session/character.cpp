@@ -174,16 +174,17 @@ Result<void> Character::set_skin_visible(bool visible) {
 PickHit Character::pick(const OrbitCamera& camera, const Viewport& viewport,
                         const Vec2& pixel) const {
   if (!skin_visible_ || !skin_) return pick_pixel(model_->skeleton, pose_, camera, viewport, pixel);
-  // the skinned triangles and their chunks' boxes, again only when the pose changed
+  // the bones and the chunks' boxes, again only when the pose changed
   if (!skinned_.valid || skinned_.q != pose_.q) {
+    if (skinned_.index.serial != skin_->serial) skinned_.index = make_skin_pick_index(*skin_);
     skin_bone_transforms(model_->skeleton, pose_, skinned_.bones);
-    skin_vertices(*skin_, skinned_.bones, skinned_.positions);
-    skin_chunk_bounds(*skin_, skinned_.positions, skinned_.chunk_bounds);
+    skin_chunk_bounds(skinned_.index, skinned_.bones, skinned_.chunk_bounds);
+    skinned_.vertices.reset(skin_->vertex_count());
     skinned_.q = pose_.q;
     skinned_.valid = true;
   }
-  return pick_skin(*skin_, model_->skeleton, skinned_.positions, skinned_.chunk_bounds, pose_,
-                   pixel_ray(camera, viewport, pixel));
+  return pick_skin(*skin_, model_->skeleton, skinned_.bones, skinned_.chunk_bounds,
+                   skinned_.vertices, pose_, pixel_ray(camera, viewport, pixel));
 }
 
 std::string model_stem(const Model& model) {

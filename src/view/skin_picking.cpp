@@ -29,26 +29,12 @@ bool ray_meets_box(const Ray& ray, const Aabb& box, double far) {
   return true;
 }
 
-}  // namespace
-
-void skin_chunk_bounds(const SkinMesh& skin, std::span<const Vec3> positions,
-                       std::vector<Aabb>& bounds) {
-  const std::size_t triangles = skin.triangle_count();
-  bounds.assign((triangles + kSkinPickChunk - 1) / kSkinPickChunk, Aabb{});
-  for (std::size_t t = 0; t < triangles; ++t) {
-    Aabb& box = bounds[t / kSkinPickChunk];
-    for (int c = 0; c < 3; ++c)
-      box.add(positions[skin.indices[3 * t + static_cast<std::size_t>(c)]]);
-  }
-}
-
-PickHit pick_skin(const SkinMesh& skin, const Skeleton& skeleton, std::span<const Vec3> positions,
-                  const Pose& pose, const Ray& ray_world) {
-  return pick_skin(skin, skeleton, positions, {}, pose, ray_world);
-}
-
-PickHit pick_skin(const SkinMesh& skin, const Skeleton& skeleton, std::span<const Vec3> positions,
-                  std::span<const Aabb> chunk_bounds, const Pose& pose, const Ray& ray_world) {
+// pick_skin's work: `vertex(i)` gives skinned vertex i; chunks whose boxes the ray misses (all
+// of them tested when chunk_bounds is empty) are skipped.
+template <class VertexAt>
+PickHit pick_triangles(const SkinMesh& skin, const Skeleton& skeleton,
+                       std::span<const Aabb> chunk_bounds, VertexAt&& vertex, const Pose& pose,
+                       const Ray& ray_world) {
   // the shapes drawn rigidly, where they are the nearest of all shapes
   PickHit rigid;
   if (!skin.rigid_shapes.empty()) {
@@ -68,9 +54,9 @@ PickHit pick_skin(const SkinMesh& skin, const Skeleton& skeleton, std::span<cons
       t += chunk_indices - 3;
       continue;
     }
-    const Vec3& a = positions[skin.indices[t]];
-    const Vec3& b = positions[skin.indices[t + 1]];
-    const Vec3& c = positions[skin.indices[t + 2]];
+    const Vec3 a = vertex(skin.indices[t]);
+    const Vec3 b = vertex(skin.indices[t + 1]);
+    const Vec3 c = vertex(skin.indices[t + 2]);
     const Vec3 e1 = b - a, e2 = c - a;
     const Vec3 pv = cross(d, e2);
     const double det = dot(e1, pv);
@@ -112,6 +98,77 @@ PickHit pick_skin(const SkinMesh& skin, const Skeleton& skeleton, std::span<cons
   hit.p_body =
       pose.world_from_body[static_cast<std::size_t>(hit.link)].inverse().apply(hit.p_world);
   return hit;
+}
+
+}  // namespace
+
+PickHit pick_skin(const SkinMesh& skin, const Skeleton& skeleton, std::span<const Vec3> positions,
+                  const Pose& pose, const Ray& ray_world) {
+  return pick_triangles(
+      skin, skeleton, {}, [&](std::uint32_t i) { return positions[i]; }, pose, ray_world);
+}
+
+SkinPickIndex make_skin_pick_index(const SkinMesh& skin) {
+  SkinPickIndex index;
+  index.serial = skin.serial;
+  const std::size_t triangles = skin.triangle_count();
+  const std::size_t chunks = (triangles + kSkinPickChunk - 1) / kSkinPickChunk;
+  index.rest_bounds.assign(chunks, Aabb{});
+  index.bone_begin.assign(chunks + 1, 0);
+  std::vector<char> used(static_cast<std::size_t>(skin.link_count), 0);
+  for (std::size_t c = 0; c < chunks; ++c) {
+    std::fill(used.begin(), used.end(), 0);
+    const std::size_t end = std::min(3 * (c + 1) * kSkinPickChunk, skin.indices.size());
+    for (std::size_t i = 3 * c * kSkinPickChunk; i < end; ++i) {
+      const std::uint32_t v = skin.indices[i];
+      index.rest_bounds[c].add(skin.positions[v]);
+      for (int k = 0; k < kSkinInfluences; ++k)
+        if (skin.weights[v][static_cast<std::size_t>(k)] > 0.0)
+          used[static_cast<std::size_t>(skin.bones[v][static_cast<std::size_t>(k)])] = 1;
+    }
+    for (int b = 0; b < skin.link_count; ++b)
+      if (used[static_cast<std::size_t>(b)]) index.bones.push_back(b);
+    index.bone_begin[c + 1] = static_cast<std::uint32_t>(index.bones.size());
+  }
+  return index;
+}
+
+void skin_chunk_bounds(const SkinPickIndex& index, std::span<const Rigid> bones,
+                       std::vector<Aabb>& bounds) {
+  bounds.assign(index.rest_bounds.size(), Aabb{});
+  for (std::size_t c = 0; c < bounds.size(); ++c) {
+    const Aabb& rest = index.rest_bounds[c];
+    if (rest.empty()) continue;
+    for (std::uint32_t k = index.bone_begin[c]; k < index.bone_begin[c + 1]; ++k) {
+      const Rigid& t = bones[static_cast<std::size_t>(index.bones[k])];
+      for (int corner = 0; corner < 8; ++corner)
+        bounds[c].add(
+            t.apply(Vec3(corner & 1 ? rest.hi.x : rest.lo.x, corner & 2 ? rest.hi.y : rest.lo.y,
+                         corner & 4 ? rest.hi.z : rest.lo.z)));
+    }
+  }
+}
+
+void SkinPickVertices::reset(std::size_t vertex_count) {
+  positions.resize(vertex_count);
+  if (stamp.size() != vertex_count || generation == std::numeric_limits<std::uint32_t>::max()) {
+    stamp.assign(vertex_count, 0);
+    generation = 0;
+  }
+  ++generation;
+}
+
+PickHit pick_skin(const SkinMesh& skin, const Skeleton& skeleton, std::span<const Rigid> bones,
+                  std::span<const Aabb> chunk_bounds, SkinPickVertices& vertices, const Pose& pose,
+                  const Ray& ray_world) {
+  auto vertex = [&](std::uint32_t i) {
+    if (vertices.stamp[i] != vertices.generation) {
+      vertices.positions[i] = skin_position(skin, bones, i);
+      vertices.stamp[i] = vertices.generation;
+    }
+    return vertices.positions[i];
+  };
+  return pick_triangles(skin, skeleton, chunk_bounds, vertex, pose, ray_world);
 }
 
 }  // namespace marionette

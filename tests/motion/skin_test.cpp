@@ -210,9 +210,11 @@ TEST(Skin, ShapesTooThinForTheGridStayRigid) {
   EXPECT_TRUE(is_rigid_shape(body, head, 1)) << "the hair is a cover";
   // and the fingers' capsules, of nearly the knuckles' colour, stay skin
   const int middle = hand.find_link("index_middle_phalanx");
-  for (int k = 0; k < static_cast<int>(hand.link(middle).shapes.size()); ++k)
-    if (hand.link(middle).shapes[k].type == ShapeType::kCapsule)
+  for (int k = 0; k < static_cast<int>(hand.link(middle).shapes.size()); ++k) {
+    if (hand.link(middle).shapes[k].type == ShapeType::kCapsule) {
       EXPECT_FALSE(is_rigid_shape(skin, middle, k));
+    }
+  }
 }
 
 TEST(Skin, TheCoarseLevelHasTheSameRigidShapesAndFewerTriangles) {

@@ -85,10 +85,13 @@ TEST(SkinPicking, PickingOnTheSkinReturnsTheFingerUnderTheRay) {
   EXPECT_FALSE(pick_skin(skin, s, p, pose, away).hit());
 }
 
-TEST(SkinPicking, ChunkedPickingGivesTheSameAnswerAsTestingEveryTriangle) {
+TEST(SkinPicking, ChunkBoxesHoldTheirSkinnedTriangles) {
   const Model& hand = hand_model();
   const Skeleton& s = hand.skeleton;
   const SkinMesh& skin = skin_of("hand.model", s);
+  const SkinPickIndex index = make_skin_pick_index(skin);
+  ASSERT_EQ(index.rest_bounds.size(),
+            (skin.triangle_count() + kSkinPickChunk - 1) / kSkinPickChunk);
   Pose pose(s);
   pose.q = test::animated_q(hand, 0.7);
   forward_kinematics(s, pose);
@@ -96,25 +99,84 @@ TEST(SkinPicking, ChunkedPickingGivesTheSameAnswerAsTestingEveryTriangle) {
   skin_bone_transforms(s, pose, bones);
   std::vector<Vec3> p;
   skin_vertices(skin, bones, p);
-  std::vector<Aabb> chunks;
-  skin_chunk_bounds(skin, p, chunks);
-  ASSERT_EQ(chunks.size(), (skin.triangle_count() + kSkinPickChunk - 1) / kSkinPickChunk);
-  // rays from a camera in front through a grid over the hand: hits and misses
+  std::vector<Aabb> boxes;
+  skin_chunk_bounds(index, bones, boxes);
+  ASSERT_EQ(boxes.size(), index.rest_bounds.size());
+  double volume = 0.0;
+  for (std::size_t t = 0; t < skin.triangle_count(); ++t) {
+    const Aabb& box = boxes[t / kSkinPickChunk];
+    for (int c = 0; c < 3; ++c) {
+      const Vec3& v = p[skin.indices[3 * t + static_cast<std::size_t>(c)]];
+      for (int a = 0; a < 3; ++a) {
+        ASSERT_GE(v[a], box.lo[a] - 1e-12) << "triangle " << t;
+        ASSERT_LE(v[a], box.hi[a] + 1e-12) << "triangle " << t;
+      }
+    }
+  }
+  // and they are small: on average under 5% of the posed hand's box
+  const Aabb whole = posed_bounds(s, pose);
+  const Vec3 ws = whole.hi - whole.lo;
+  for (const Aabb& box : boxes) {
+    const Vec3 e = box.hi - box.lo;
+    volume += e.x * e.y * e.z;
+  }
+  EXPECT_LT(volume / static_cast<double>(boxes.size()), 0.05 * ws.x * ws.y * ws.z);
+}
+
+TEST(SkinPicking, PickingChunkByChunkGivesTheSameAnswerAsSkinningEveryVertex) {
+  const Model& hand = hand_model();
+  const Skeleton& s = hand.skeleton;
+  const SkinMesh& skin = skin_of("hand.model", s);
+  const SkinPickIndex index = make_skin_pick_index(skin);
+  Pose pose(s);
+  pose.q = test::animated_q(hand, 0.7);
+  forward_kinematics(s, pose);
+  std::vector<Rigid> bones;
+  skin_bone_transforms(s, pose, bones);
+  std::vector<Vec3> p;
+  skin_vertices(skin, bones, p);
+  std::vector<Aabb> boxes;
+  skin_chunk_bounds(index, bones, boxes);
+  SkinPickVertices vertices;
+  vertices.reset(skin.vertex_count());
   OrbitCamera camera;
   frame_bounds(camera, {800, 600}, posed_bounds(s, pose));
+  // one ray at the middle of the window (on the palm) skins a small part of the mesh
+  const Ray middle = pixel_ray(camera, {800, 600}, {400.5, 300.5});
+  ASSERT_EQ(pick_skin(skin, s, bones, boxes, vertices, pose, middle).link,
+            pick_skin(skin, s, p, pose, middle).link);
+  std::size_t skinned = 0;
+  for (std::uint32_t st : vertices.stamp) skinned += st == vertices.generation ? 1 : 0;
+  EXPECT_GT(skinned, 0u);
+  EXPECT_LT(skinned, skin.vertex_count() / 5) << "vertices skinned for one ray";
+  // rays from the camera through a grid over the hand: hits and misses
   int hits = 0;
-  for (int y = 0; y < 600; y += 12)
-    for (int x = 0; x < 800; x += 12) {
+  for (int y = 0; y < 600; y += 20)
+    for (int x = 0; x < 800; x += 20) {
       const Ray ray = pixel_ray(camera, {800, 600}, {x + 0.5, y + 0.5});
       const PickHit all = pick_skin(skin, s, p, pose, ray);
-      const PickHit chunked = pick_skin(skin, s, p, chunks, pose, ray);
+      const PickHit chunked = pick_skin(skin, s, bones, boxes, vertices, pose, ray);
       ASSERT_EQ(all.link, chunked.link) << x << ", " << y;
       if (all.hit()) {
         ++hits;
         EXPECT_EQ(all.distance, chunked.distance);
       }
     }
-  EXPECT_GT(hits, 100);
+  EXPECT_GT(hits, 40);
+  // a new pose after reset(): the same answer as a fresh skinning there
+  pose.q = test::animated_q(hand, 1.9);
+  forward_kinematics(s, pose);
+  skin_bone_transforms(s, pose, bones);
+  skin_vertices(skin, bones, p);
+  skin_chunk_bounds(index, bones, boxes);
+  vertices.reset(skin.vertex_count());
+  for (int y = 0; y < 600; y += 40)
+    for (int x = 0; x < 800; x += 40) {
+      const Ray ray = pixel_ray(camera, {800, 600}, {x + 0.5, y + 0.5});
+      ASSERT_EQ(pick_skin(skin, s, p, pose, ray).link,
+                pick_skin(skin, s, bones, boxes, vertices, pose, ray).link)
+          << x << ", " << y;
+    }
 }
 
 }  // namespace

@@ -87,6 +87,9 @@ Result<SkinMesh> make_skin(const Skeleton& skeleton, const SkinOptions& options 
 // T_b for every link: world_from_body(pose) * inverse(world_from_body(rest)), rigid motions.
 void skin_bone_transforms(const Skeleton& skeleton, const Pose& pose, std::vector<Rigid>& bones);
 
+// Eq. 4 on the CPU for vertex v alone: sum_b w_b T_b p_v.
+Vec3 skin_position(const SkinMesh& skin, std::span<const Rigid> bones, std::size_t v);
+
 // Eq. 4 on the CPU: the skinned positions (and unit normals, if asked for) for the bone
 // transforms of skin_bone_transforms.
 void skin_vertices(const SkinMesh& skin, std::span<const Rigid> bones, std::vector<Vec3>& positions,

@@ -20,6 +20,7 @@
 #include "marionette/session/modes.hpp"
 #include "marionette/view/camera.hpp"
 #include "marionette/view/picking.hpp"
+#include "marionette/view/skin_picking.hpp"
 
 namespace marionette {
 
@@ -128,13 +129,15 @@ class Character {
   double residual_ = 0.0;
   bool skin_visible_ = false;
   std::unique_ptr<SkinMesh> skin_;
-  // the skin as last skinned for picking, and for which pose: a hover on a still pose (the mouse
-  // moving over the character) picks without skinning it again
+  // the skin's chunks for picking, their boxes at the pose last picked and the vertices skinned
+  // there so far: a pick skins only the chunks its ray meets, and a hover on a still pose (the
+  // mouse moving over the character) skins none again
   struct SkinnedForPicking {
+    SkinPickIndex index;
     std::vector<double> q;
     std::vector<Rigid> bones;
-    std::vector<Vec3> positions;
     std::vector<Aabb> chunk_bounds;
+    SkinPickVertices vertices;
     bool valid = false;
   };
   mutable SkinnedForPicking skinned_;

@@ -1,6 +1,7 @@
 // Picking on a skinned character: which link a ray hits first on the deformed skin (skin.hpp).
 #pragma once
 
+#include <cstdint>
 #include <span>
 #include <vector>
 
@@ -18,17 +19,41 @@ namespace marionette {
 PickHit pick_skin(const SkinMesh& skin, const Skeleton& skeleton, std::span<const Vec3> positions,
                   const Pose& pose, const Ray& ray_world);
 
-// Triangles per chunk of skin_chunk_bounds: consecutive triangles lie together (the mesh is
-// made piece by piece along its grid), so a chunk's box is small.
+// Triangles per chunk of a SkinPickIndex: consecutive triangles lie together (the mesh is made
+// piece by piece along its grid), so a chunk's box is small.
 inline constexpr std::size_t kSkinPickChunk = 64;
 
-// The world box of each run of kSkinPickChunk triangles at `positions`.
-void skin_chunk_bounds(const SkinMesh& skin, std::span<const Vec3> positions,
+// A skin's triangles in chunks of kSkinPickChunk, made once per mesh: each chunk's box at rest
+// and the bones that move its vertices (those with a weight above 0).
+struct SkinPickIndex {
+  std::uint64_t serial = 0;  // the SkinMesh's
+  std::vector<Aabb> rest_bounds;
+  std::vector<std::uint32_t> bone_begin;  // chunk c's bones: bones[bone_begin[c], bone_begin[c+1])
+  std::vector<int> bones;
+};
+
+// The chunks of `skin`, their rest boxes and bones.
+SkinPickIndex make_skin_pick_index(const SkinMesh& skin);
+
+// A box per chunk holding its skinned triangles for the bone transforms `bones`: a skinned vertex
+// is a weighted mean of its T_b p, so it lies in the box of the T_b images of the rest box.
+void skin_chunk_bounds(const SkinPickIndex& index, std::span<const Rigid> bones,
                        std::vector<Aabb>& bounds);
 
-// pick_skin, testing only the triangles of the chunks (skin_chunk_bounds at the same positions)
-// whose boxes the ray meets: the same answer, a fraction of the work.
-PickHit pick_skin(const SkinMesh& skin, const Skeleton& skeleton, std::span<const Vec3> positions,
-                  std::span<const Aabb> chunk_bounds, const Pose& pose, const Ray& ray_world);
+// The skinned vertices picks have needed so far at one set of bone transforms: each is skinned
+// once, when a chunk the ray meets first uses it; reset() when the bones change.
+struct SkinPickVertices {
+  std::vector<Vec3> positions;
+  std::vector<std::uint32_t> stamp;  // == generation: positions[v] is skinned
+  std::uint32_t generation = 0;
+  void reset(std::size_t vertex_count);
+};
+
+// pick_skin for the bone transforms `bones` (skin_bone_transforms at `pose`) and their chunk boxes
+// (skin_chunk_bounds): only the chunks the ray meets are tested and only their vertices skinned.
+// The same answer as skinning every vertex, a fraction of the work.
+PickHit pick_skin(const SkinMesh& skin, const Skeleton& skeleton, std::span<const Rigid> bones,
+                  std::span<const Aabb> chunk_bounds, SkinPickVertices& vertices, const Pose& pose,
+                  const Ray& ray_world);
 
 }  // namespace marionette
