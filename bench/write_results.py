@@ -125,14 +125,16 @@ def main():
                      "panel drawn at 800x600 with 4x MSAA on OSMesa's llvmpipe and read back (the window does not "
                      f"read back). `_skin`: the skinned mesh drawn instead of the rigid links (the window's S), "
                      "the cursor moving over the character so the skin is picked for its hover every frame. "
-                     f"Medians of {reps} repetitions, wall time per frame; the limit is 16 ms.\n")
+                     f"Medians of {reps} repetitions, wall time per frame; the limit is 16 ms. CPU: the "
+                     "process's CPU time per frame over all its threads (llvmpipe's too), which other "
+                     "programs loading the machine change less than the wall time.\n")
         lines.append("| character | frame (ms) | IK (ms) | hover pick (ms) | draw + read back (ms) | "
-                     "pin error at the end (mm) |")
-        lines.append("|---|---|---|---|---|---|")
+                     "CPU, all threads (ms) | pin error at the end (mm) |")
+        lines.append("|---|---|---|---|---|---|---|")
         for b in frames:
             name = b["run_name"].split("/")[1]
             lines.append(f"| {name} | {b['real_time']:.2f} | {b['ik_ms']:.3f} | {b.get('pick_ms', 0.0):.3f} | "
-                         f"{b['draw_ms']:.2f} | {b['residual_mm']:.1f} |")
+                         f"{b['draw_ms']:.2f} | {b.get('cpu_ms', 0.0):.2f} | {b['residual_mm']:.1f} |")
         lines.append("")
     for extra in ["memory.md"]:
         path = os.path.join(out_dir, extra)

@@ -85,23 +85,34 @@ TEST(SkinPicking, PickingOnTheSkinReturnsTheFingerUnderTheRay) {
   EXPECT_FALSE(pick_skin(skin, s, p, pose, away).hit());
 }
 
-TEST(SkinPicking, ChunkBoxesHoldTheirSkinnedTriangles) {
-  const Model& hand = hand_model();
-  const Skeleton& s = hand.skeleton;
+// The hand's skin at its animation's pose at `time`: the bones, every vertex skinned (the
+// reference) and the chunks' boxes.
+struct PosedHand {
+  const Skeleton& s = hand_model().skeleton;
   const SkinMesh& skin = skin_of("hand.model", s);
   const SkinPickIndex index = make_skin_pick_index(skin);
-  ASSERT_EQ(index.rest_bounds.size(),
-            (skin.triangle_count() + kSkinPickChunk - 1) / kSkinPickChunk);
-  Pose pose(s);
-  pose.q = test::animated_q(hand, 0.7);
-  forward_kinematics(s, pose);
+  Pose pose{s};
   std::vector<Rigid> bones;
-  skin_bone_transforms(s, pose, bones);
   std::vector<Vec3> p;
-  skin_vertices(skin, bones, p);
   std::vector<Aabb> boxes;
-  skin_chunk_bounds(index, bones, boxes);
-  ASSERT_EQ(boxes.size(), index.rest_bounds.size());
+  explicit PosedHand(double time) { pose_at(time); }
+  void pose_at(double time) {
+    pose.q = test::animated_q(hand_model(), time);
+    forward_kinematics(s, pose);
+    skin_bone_transforms(s, pose, bones);
+    skin_vertices(skin, bones, p);
+    skin_chunk_bounds(index, bones, boxes);
+  }
+};
+
+TEST(SkinPicking, ChunkBoxesHoldTheirSkinnedTriangles) {
+  const PosedHand h(0.7);
+  const SkinMesh& skin = h.skin;
+  const std::vector<Vec3>& p = h.p;
+  const std::vector<Aabb>& boxes = h.boxes;
+  ASSERT_EQ(h.index.rest_bounds.size(),
+            (skin.triangle_count() + kSkinPickChunk - 1) / kSkinPickChunk);
+  ASSERT_EQ(boxes.size(), h.index.rest_bounds.size());
   double volume = 0.0;
   for (std::size_t t = 0; t < skin.triangle_count(); ++t) {
     const Aabb& box = boxes[t / kSkinPickChunk];
@@ -114,7 +125,7 @@ TEST(SkinPicking, ChunkBoxesHoldTheirSkinnedTriangles) {
     }
   }
   // and they are small: on average under 5% of the posed hand's box
-  const Aabb whole = posed_bounds(s, pose);
+  const Aabb whole = posed_bounds(h.s, h.pose);
   const Vec3 ws = whole.hi - whole.lo;
   for (const Aabb& box : boxes) {
     const Vec3 e = box.hi - box.lo;
@@ -124,19 +135,13 @@ TEST(SkinPicking, ChunkBoxesHoldTheirSkinnedTriangles) {
 }
 
 TEST(SkinPicking, PickingChunkByChunkGivesTheSameAnswerAsSkinningEveryVertex) {
-  const Model& hand = hand_model();
-  const Skeleton& s = hand.skeleton;
-  const SkinMesh& skin = skin_of("hand.model", s);
-  const SkinPickIndex index = make_skin_pick_index(skin);
-  Pose pose(s);
-  pose.q = test::animated_q(hand, 0.7);
-  forward_kinematics(s, pose);
-  std::vector<Rigid> bones;
-  skin_bone_transforms(s, pose, bones);
-  std::vector<Vec3> p;
-  skin_vertices(skin, bones, p);
-  std::vector<Aabb> boxes;
-  skin_chunk_bounds(index, bones, boxes);
+  PosedHand h(0.7);
+  const Skeleton& s = h.s;
+  const SkinMesh& skin = h.skin;
+  const Pose& pose = h.pose;
+  const std::vector<Rigid>& bones = h.bones;
+  const std::vector<Vec3>& p = h.p;
+  const std::vector<Aabb>& boxes = h.boxes;
   SkinPickVertices vertices;
   vertices.reset(skin.vertex_count());
   OrbitCamera camera;
@@ -164,11 +169,7 @@ TEST(SkinPicking, PickingChunkByChunkGivesTheSameAnswerAsSkinningEveryVertex) {
     }
   EXPECT_GT(hits, 40);
   // a new pose after reset(): the same answer as a fresh skinning there
-  pose.q = test::animated_q(hand, 1.9);
-  forward_kinematics(s, pose);
-  skin_bone_transforms(s, pose, bones);
-  skin_vertices(skin, bones, p);
-  skin_chunk_bounds(index, bones, boxes);
+  h.pose_at(1.9);
   vertices.reset(skin.vertex_count());
   for (int y = 0; y < 600; y += 40)
     for (int x = 0; x < 800; x += 40) {
