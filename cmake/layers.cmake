@@ -14,7 +14,7 @@ set(MARIONETTE_LAYER_TABLE
   "media       : formats numerics"
   "session     : view formats motion kinematics numerics"
   "render      : media view motion kinematics numerics"
-  "ui          : render session kinematics"
+  "ui          : render session view kinematics"
   "commandline : session formats kinematics numerics"
   "app         : commandline ui render session media view formats numerics"
   "headless    : commandline ui render session media formats motion numerics"
