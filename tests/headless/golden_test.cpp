@@ -124,6 +124,25 @@ TEST(GoldenRenderSkin, SkinnedHandAtAPoseMatchesTheGoldenImage) {
                         "the skinned hand");
 }
 
+// The default view (tests/golden/default_view.png): the window's first frame as a user sees it,
+// at the window's size: the character of number key 1 at rest in FK mode, framed in the part
+// of the window the panel leaves free, the panel with its sections closed (`render --ui`).
+TEST(GoldenRenderDefaultView, TheFirstCharacterBesideThePanelMatchesTheGoldenImage) {
+  const Result<ModelList> list = load_model_list(test::models_dir() + "/bundled.list");
+  ASSERT_TRUE(list.ok()) << list.error();
+  ASSERT_FALSE(list->entries.empty());
+  const std::string dir = test::make_temp_dir("golden_default");
+  const std::string out = dir + "/frame.png";
+  const std::string command = test::marionette_exe() + " render --model " + test::models_dir() +
+                              "/" + list->entries.front().file + " --ui --size 800x600 --out " +
+                              out;
+  const test::CommandResult r = test::run_command(command);
+  ASSERT_EQ(r.exit_code, 0) << command << "\n" << r.err;
+  EXPECT_EQ(r.err, "") << "GL errors or warnings";
+  expect_matches_golden(out, std::string(MARIONETTE_GOLDEN_DIR) + "/default_view.png", dir,
+                        "the default view");
+}
+
 std::string test_name(const ::testing::TestParamInfo<std::string>& info) {
   std::string name = std::filesystem::path(info.param).stem().string();
   for (char& c : name)

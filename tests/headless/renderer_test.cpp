@@ -152,8 +152,10 @@ TEST(Renderer, SessionPanelDrawsOverTheTopLeftOnly) {
   Result<ModelList> list = load_model_list(test::models_dir() + "/bundled.list");
   ASSERT_TRUE(list.ok());
   session.set_model_list(std::move(list).value());
-  Result<media::Image> plain = offscreen().render(session, false);
+  // the panel first: it frames the character beside itself (set_panel), and the plain frame
+  // then draws the same view without it
   Result<media::Image> ui = offscreen().render(session, true);
+  Result<media::Image> plain = offscreen().render(session, false);
   ASSERT_TRUE(plain.ok() && ui.ok());
   EXPECT_GT(channel_difference(*plain, *ui, {30.5, 20.5}), 20);
   EXPECT_EQ(channel_difference(*plain, *ui, {395.5, 295.5}), 0);
