@@ -11,6 +11,7 @@ marionette_add_layer(session
   demo_script.cpp
   framing.cpp
   gltf_session_export.cpp
+  joint_drag.cpp
   modes.cpp
   mouse_gestures.cpp
   pins.cpp

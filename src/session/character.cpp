@@ -29,6 +29,7 @@ void Character::set_model(Model model) {
   // a model's own mesh is shown; for the others, the skin as last chosen (S) for one of them
   skin_ = model_->mesh;
   skin_visible_ = model_->mesh ? true : skin_chosen_;
+  skinned_.valid = false;
 }
 
 void Character::set_mode(PoseMode mode) {
@@ -166,6 +167,7 @@ Result<void> Character::set_skin_visible(bool visible) {
       return make_error(made.error());
     }
     skin_ = std::make_shared<const SkinMesh>(std::move(made).value());
+    skinned_.valid = false;
   }
   skin_visible_ = visible;
   if (!model_->mesh) skin_chosen_ = visible;
@@ -175,11 +177,17 @@ Result<void> Character::set_skin_visible(bool visible) {
 PickHit Character::pick(const OrbitCamera& camera, const Viewport& viewport,
                         const Vec2& pixel) const {
   if (!skin_visible_ || !skin_) return pick_pixel(model_->skeleton, pose_, camera, viewport, pixel);
-  std::vector<Rigid> bones;
-  std::vector<Vec3> positions;
-  skin_bone_transforms(model_->skeleton, pose_, bones);
-  skin_vertices(*skin_, bones, positions);
-  return pick_skin(*skin_, model_->skeleton, positions, pose_, pixel_ray(camera, viewport, pixel));
+  // the bones and the chunks' boxes, again only when the pose changed
+  if (!skinned_.valid || skinned_.q != pose_.q) {
+    if (skinned_.index.serial != skin_->serial) skinned_.index = make_skin_pick_index(*skin_);
+    skin_bone_transforms(model_->skeleton, pose_, skinned_.bones);
+    skin_chunk_bounds(skinned_.index, skinned_.bones, skinned_.chunk_bounds);
+    skinned_.vertices.reset(skin_->vertex_count());
+    skinned_.q = pose_.q;
+    skinned_.valid = true;
+  }
+  return pick_skin(*skin_, model_->skeleton, skinned_.bones, skinned_.chunk_bounds,
+                   skinned_.vertices, pose_, pixel_ray(camera, viewport, pixel));
 }
 
 std::string model_stem(const Model& model) {

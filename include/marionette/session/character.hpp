@@ -15,10 +15,12 @@
 #include "marionette/formats/model.hpp"
 #include "marionette/kinematics/balance.hpp"
 #include "marionette/kinematics/dls.hpp"
+#include "marionette/numerics/aabb.hpp"
 #include "marionette/numerics/result.hpp"
 #include "marionette/session/modes.hpp"
 #include "marionette/view/camera.hpp"
 #include "marionette/view/picking.hpp"
+#include "marionette/view/skin_picking.hpp"
 
 namespace marionette {
 
@@ -130,6 +132,18 @@ class Character {
   bool skin_visible_ = false;
   bool skin_chosen_ = false;  // the skin as last shown or hidden on a model without its own mesh
   std::shared_ptr<const SkinMesh> skin_;  // the model's own mesh, or one made for it
+  // the skin's chunks for picking, their boxes at the pose last picked and the vertices skinned
+  // there so far: a pick skins only the chunks its ray meets, and a hover on a still pose (the
+  // mouse moving over the character) skins none again
+  struct SkinnedForPicking {
+    SkinPickIndex index;
+    std::vector<double> q;
+    std::vector<Rigid> bones;
+    std::vector<Aabb> chunk_bounds;
+    SkinPickVertices vertices;
+    bool valid = false;
+  };
+  mutable SkinnedForPicking skinned_;
 };
 
 // The character's name in file names: the file stem of its model's source, or its skeleton's name
