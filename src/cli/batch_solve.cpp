@@ -10,6 +10,7 @@
 #include <atomic>
 #include <ostream>
 #include <string>
+#include <system_error>
 #include <thread>
 
 #include "batch_problem.hpp"
@@ -128,7 +129,13 @@ int run_batch(const ParsedArgs& args, const Model& model, std::ostream& out, std
   const int spawned =
       std::min<int>(threads, static_cast<int>(std::max<std::size_t>(1, lines.size())));
   std::vector<std::thread> pool;
-  for (int t = 1; t < spawned; ++t) pool.emplace_back(work);
+  for (int t = 1; t < spawned; ++t) {
+    try {
+      pool.emplace_back(work);
+    } catch (const std::system_error&) {
+      break;  // no more threads to be had: the ones running take every problem anyway
+    }
+  }
   work();
   for (std::thread& t : pool) t.join();
 
@@ -140,7 +147,12 @@ int run_batch(const ParsedArgs& args, const Model& model, std::ostream& out, std
     }
     out << answers[i] << '\n';
   }
-  return out ? kExitOk : kExitFailure;
+  out.flush();
+  if (!out) {
+    err << "marionette solve: cannot write the answers to the standard output\n";
+    return kExitFailure;
+  }
+  return kExitOk;
 }
 
 }  // namespace marionette::cli

@@ -132,6 +132,14 @@ TEST_F(BatchSolve, HeldDofAndEveryConstraintKind) {
   EXPECT_GE(c->at("residual").get<double>(), 0.0);  // conflicting goals: finite, not null
 }
 
+TEST_F(BatchSolve, AFullOutputIsAFailureToWrite) {
+  write_problems(3);
+  const auto r = run_command(marionette_exe() + " solve --model " + ur5() + " --batch " +
+                             problems_ + " >/dev/full");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_EQ(r.err, "marionette solve: cannot write the answers to the standard output\n");
+}
+
 TEST_F(BatchSolve, ThreadsNeedsBatch) {
   const auto r = run_command(marionette_exe() + " solve --model arm2 --pin forearm:0,0,0=1,0,1 " +
                              "--threads 2");
