@@ -84,6 +84,11 @@ std::vector<CommandWriter> command_writers() {
          return exe() + " export-bvh --model arm2 --clip " + inputs + "/arm.clip --out " + out;
        },
        "marionette export-bvh: "},
+      {"ik_protocol_batch", "work.out",
+       [](const std::string&, const std::string& out) {
+         return exe() + " ik-protocol --model ur5_like --samples 20 --write-batch " + out;
+       },
+       "marionette ik-protocol: "},
       {"render_png", "work.out",
        [](const std::string&, const std::string& out) {
          return exe() + " render --model arm2 --size 320x240 --out " + out;
