@@ -218,9 +218,17 @@ TEST_P(SavingCommands, ADirectoryOrFifoAtThePathIsNotReplacedAndExitsOne) {
   expect_nothing_else();
 }
 
-TEST_P(SavingCommands, ALinkIsWrittenThroughAndThePermissionsKept) {
+// The commands whose OUT is the file's own path (compare names its files itself in --out-dir).
+class SavingThroughLinks : public SavingCommands {};
+std::vector<CommandWriter> link_writers() {
+  std::vector<CommandWriter> writers;
+  for (const CommandWriter& w : command_writers())
+    if (w.name.rfind("compare", 0) != 0) writers.push_back(w);
+  return writers;
+}
+
+TEST_P(SavingThroughLinks, ALinkIsWrittenThroughAndThePermissionsKept) {
   // OUT is a link (in its own folder) to the old file, which only its owner may read
-  if (GetParam().name.rfind("compare", 0) == 0) GTEST_SKIP() << "compare names its files itself";
   std::filesystem::permissions(
       path_, std::filesystem::perms::owner_read | std::filesystem::perms::owner_write);
   const std::string links = dir_ + "/links", link = links + "/out";
@@ -238,6 +246,10 @@ TEST_P(SavingCommands, ALinkIsWrittenThroughAndThePermissionsKept) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Commands, SavingCommands, ::testing::ValuesIn(command_writers()),
+                         [](const ::testing::TestParamInfo<CommandWriter>& info) {
+                           return info.param.name;
+                         });
+INSTANTIATE_TEST_SUITE_P(Commands, SavingThroughLinks, ::testing::ValuesIn(link_writers()),
                          [](const ::testing::TestParamInfo<CommandWriter>& info) {
                            return info.param.name;
                          });
