@@ -40,6 +40,7 @@ marionette_add_test(numerics_tests LABELS numerics LIBS marionette_numerics SOUR
 )
 marionette_add_test(kinematics_tests LABELS kinematics LIBS marionette_kinematics SOURCES
   kinematics/balance_test.cpp
+  kinematics/dls_priority_test.cpp
   kinematics/dls_test.cpp
   kinematics/end_effectors_test.cpp
   kinematics/forward_kinematics_test.cpp
@@ -49,6 +50,19 @@ marionette_add_test(kinematics_tests LABELS kinematics LIBS marionette_kinematic
   kinematics/solvers_test.cpp
 )
 target_include_directories(kinematics_tests PRIVATE ${MARIONETTE_KINEMATICS_PRIVATE_DIR})
+# one DLS step's linear algebra against dense Eigen solves (Eigen: libeigen3-dev, in ./dev's test
+# packages); without Eigen the test is a failing stub that says what is missing
+find_package(Eigen3 3.3 NO_MODULE QUIET)
+if(TARGET Eigen3::Eigen)
+  marionette_add_test(dls_system_test LABELS kinematics LIBS marionette_kinematics Eigen3::Eigen
+    SOURCES kinematics/dls_system_test.cpp)
+  target_include_directories(dls_system_test PRIVATE ${MARIONETTE_KINEMATICS_PRIVATE_DIR})
+else()
+  message(STATUS "Eigen3 not found: dls_system_test fails until libeigen3-dev is installed")
+  add_test(NAME DlsSystem.NeedsEigen COMMAND ${CMAKE_COMMAND} -E echo
+    "dls_system_test needs Eigen3 (apt-get install libeigen3-dev)")
+  set_tests_properties(DlsSystem.NeedsEigen PROPERTIES WILL_FAIL TRUE LABELS kinematics)
+endif()
 # its own binary: it replaces the global operator new to count allocations
 marionette_add_test(dls_alloc_test LABELS kinematics LIBS marionette_kinematics SOURCES
   kinematics/dls_alloc_test.cpp)

@@ -4,6 +4,7 @@ marionette_add_layer(kinematics
   balance.cpp
   constraints.cpp
   dls.cpp
+  dls_system.cpp
   end_effectors.cpp
   forward_kinematics.cpp
   jacobian.cpp

@@ -1,3 +1,5 @@
+// Balance on the COM rows: the support polygon, its depth and centroid, and the COM rows switched
+// on and off with hysteresis (balance.hpp).
 #include "marionette/kinematics/balance.hpp"
 
 #include <algorithm>
@@ -119,24 +121,99 @@ Point2 nearest_in_polygon(const std::vector<Point2>& hull, Point2 p, double marg
   return best;
 }
 
+double depth_in_polygon(const std::vector<Point2>& hull, Point2 p) {
+  if (hull.size() < 3) return -INFINITY;
+  double depth = INFINITY;
+  for (std::size_t i = 0; i < hull.size(); ++i)
+    depth = std::min(depth, edge_distance(hull[i], hull[(i + 1) % hull.size()], p));
+  return depth;
+}
+
+Point2 polygon_centroid(const std::vector<Point2>& hull) {
+  Point2 mean{0.0, 0.0};
+  for (const Point2& v : hull) mean.x += v.x / hull.size(), mean.y += v.y / hull.size();
+  if (hull.size() < 3) return mean;
+  // triangles fanned from the mean: area-weighted centres
+  double area = 0.0, cx = 0.0, cy = 0.0;
+  for (std::size_t i = 0; i < hull.size(); ++i) {
+    const Point2& a = hull[i];
+    const Point2& b = hull[(i + 1) % hull.size()];
+    const double t = 0.5 * cross2(mean, a, b);
+    area += t;
+    cx += t * (mean.x + a.x + b.x) / 3.0;
+    cy += t * (mean.y + a.y + b.y) / 3.0;
+  }
+  return area > 0.0 ? Point2{cx / area, cy / area} : mean;
+}
+
 bool hold_com_in_polygon(const Skeleton& skeleton, const Pose& pose,
                          const std::vector<Point2>& hull, ComConstraint& com,
-                         const SupportBalance& settings) {
+                         const SupportBalance& settings, const double* pull) {
   const Vec3 c = center_of_mass(skeleton, pose);
   const Point2 p{c.x, c.y};
-  if (hull.size() < 2 || inside_polygon(hull, p, settings.margin)) {
+  const double depth = depth_in_polygon(hull, p);
+  const auto off = [&com] {
     com.enabled = false;
     return false;
+  };
+  if (hull.size() < 2) return off();
+  if (!com.enabled) {
+    // off: switch on within the margin
+    if (depth >= settings.margin) return off();
+  } else if (settings.release_on_pull && pull) {
+    // on, with the pulled constraints' pull known: let go when they pull the COM inward (or it
+    // is well inside anyway)
+    if (depth >= settings.margin + settings.hysteresis) return off();
+    Point2 inward{0.0, 0.0};
+    if (hull.size() >= 3) {
+      // the inward normal of the nearest edge (counter-clockwise: inside is on the left)
+      double nearest = INFINITY;
+      for (std::size_t i = 0; i < hull.size(); ++i) {
+        const Point2& a = hull[i];
+        const Point2& b = hull[(i + 1) % hull.size()];
+        const double d = edge_distance(a, b, p);
+        const double len = std::hypot(b.x - a.x, b.y - a.y);
+        if (d < nearest && len > 0.0) nearest = d, inward = {-(b.y - a.y) / len, (b.x - a.x) / len};
+      }
+    } else {
+      const Point2 on = nearest_on_segment(hull[0], hull[1], p);
+      inward = {on.x - p.x, on.y - p.y};
+    }
+    if (pull[0] * inward.x + pull[1] * inward.y > 0.0) return off();
+  } else if (depth >= settings.margin + 0.5 * settings.hysteresis) {
+    // on, pull unknown: switch off once back past half the hysteresis
+    return off();
   }
-  const Point2 target = nearest_in_polygon(hull, p, settings.margin);
-  com = {true, target.x, target.y, settings.weight};
+  // held at the nearest point of the allowed region: the margin's edge when the pull tells when to
+  // let go, the hysteresis deeper otherwise (half of it past the switch-off depth)
+  const double keep =
+      settings.release_on_pull ? settings.margin : settings.margin + settings.hysteresis;
+  const Point2 target = nearest_in_polygon(hull, p, keep);
+  com = {true, target.x, target.y, settings.weight, true};
   return true;
 }
 
 bool update_support_balance(const Skeleton& skeleton, const Pose& pose, Constraints& c,
-                            const SupportBalance& settings) {
-  return hold_com_in_polygon(skeleton, pose, support_polygon(c, settings.floor_height), c.com,
-                             settings);
+                            SupportBalance& settings, const double* pull) {
+  return update_support_balance(skeleton, pose, support_polygon(c, settings.floor_height), c,
+                                settings, pull);
+}
+
+bool update_support_balance(const Skeleton& skeleton, const Pose& pose,
+                            const std::vector<Point2>& hull, Constraints& c,
+                            SupportBalance& settings, const double* pull) {
+  if (settings.centre && hull.size() >= 3) {
+    // a COM that started outside: held at the centroid until it gets there
+    const Point2 centre = polygon_centroid(hull);
+    const Vec3 com = center_of_mass(skeleton, pose);
+    if (std::hypot(com.x - centre.x, com.y - centre.y) > kCentreReached) {
+      c.com = {true, centre.x, centre.y, settings.weight, true};
+      return true;
+    }
+    settings.centre = false;
+    c.com.enabled = false;
+  }
+  return hold_com_in_polygon(skeleton, pose, hull, c.com, settings, pull);
 }
 
 }  // namespace marionette

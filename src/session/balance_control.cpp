@@ -10,7 +10,7 @@ void BalanceControl::set(BalanceMode mode, Character& character, StatusLine& lin
   if (mode != BalanceMode::kOff) last_mode_ = mode;
   if (mode == BalanceMode::kFixed) {
     const Vec3 c = center_of_mass(character.skeleton(), character.pose());
-    com = {true, c.x, c.y, kBalanceWeight};
+    com = {true, c.x, c.y, kBalanceWeight, true};  // held rows: before every pulled pin
     line.note("balance: the centre of mass stays over (" + format_metres(c.x) + ", " +
               format_metres(c.y) + ")");
   } else if (mode == BalanceMode::kSupport) {

@@ -60,7 +60,7 @@ void Character::set_animation_time(double seconds) {
   if (mode_ == PoseMode::kForward) pose_for_mode();
 }
 
-void Character::update(double dt, const SupportBalance* support) {
+void Character::update(double dt, SupportBalance* support) {
   if (mode_ == PoseMode::kForward) {
     animation_time_ += dt;
     pose_for_mode();
@@ -70,7 +70,7 @@ void Character::update(double dt, const SupportBalance* support) {
   for (int i = 0; i < ik_steps_; ++i) step_solver(support);
 }
 
-void Character::step_solver(const SupportBalance* support) {
+void Character::step_solver(SupportBalance* support) {
   Constraints& c = solver_->constraints();
   if (support) update_support_balance(model_->skeleton, pose_, c, *support);
   if (!other_solver_) {

@@ -211,7 +211,7 @@ void PosingSession::update(double dt_seconds) {
     return;
   }
   // the animation, or IK steps toward the pins (keeping the COM over the support polygon)
-  const std::optional<SupportBalance> support = balance_.support_settings(skeleton());
+  std::optional<SupportBalance> support = balance_.support_settings(skeleton());
   character_.update(dt, support ? &*support : nullptr);
 }
 

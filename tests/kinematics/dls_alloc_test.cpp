@@ -50,5 +50,28 @@ TEST(DlsAllocation, StepAllocatesNothingAfterWarmUp) {
   }
 }
 
+TEST(DlsAllocation, HeldAndPulledStepAllocatesNothingAfterWarmUp) {
+  // the two-level path (held feet, a pulled hand), with the rest pull and the joint limits
+  const Model m = test::load_bundled("humanoid.model");
+  const Skeleton& s = m.skeleton;
+  DlsSolver solver(s);
+  solver.settings().rest_pull = 0.05;
+  Pose pose(s);
+  for (const char* foot : {"left_foot", "right_foot"}) {
+    const int link = s.find_link(foot);
+    solver.constraints().pins.push_back(
+        {link, {0, -0.07, -0.075}, point_world(pose, link, {0, -0.07, -0.075}), 1.0, true});
+  }
+  const int hand = s.find_link("left_hand");
+  solver.constraints().pins.push_back({hand, {0, 0, -0.1}, {0.6, -0.2, 2.6}});  // out of reach
+  solver.step(pose);  // warm-up sizes the workspace
+  const long before = g_allocations.load();
+  for (int i = 0; i < 100; ++i) {
+    solver.constraints().pins[2].target.x += 0.01;  // a drag
+    solver.step(pose);
+  }
+  EXPECT_EQ(g_allocations.load() - before, 0);
+}
+
 }  // namespace
 }  // namespace marionette

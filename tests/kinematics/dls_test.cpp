@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <random>
+#include <string_view>
 
 #include "test_models.hpp"
 
@@ -344,6 +345,160 @@ TEST(Dls, StepDoesNotAllocateAfterWarmUp) {
   Pose pa(m.skeleton), pb(m.skeleton);
   for (int i = 0; i < 10; ++i) a.step(pa), b.step(pb);
   EXPECT_EQ(pa.q, pb.q);  // deterministic
+}
+
+// --- issue 17's solver items: each failed on the code before the fix
+
+TEST(Dls, NonFiniteTargetsAreRefusedNotConverged) {
+  // a NaN error used to count as 0 (std::max keeps the old value), so a NaN target "converged"
+  // with residual 0; it is +infinity now, and the solvers refuse such constraints
+  const Model m = test::load_bundled("chain10.model");
+  const Skeleton& s = m.skeleton;
+  const int tip = s.find_link("link10");
+  for (const Vec3& bad : {Vec3(NAN, 0, 1), Vec3(0, INFINITY, 1), Vec3(0, 0, -INFINITY)}) {
+    Constraints c;
+    c.pins.push_back({tip, {0, 0, 0.2}, bad});
+    std::vector<double> errors(3);
+    Pose pose(s);
+    EXPECT_EQ(constraint_errors(s, pose, c, errors.data()), INFINITY);
+    EXPECT_NE(constraint_problem(s, c), "");
+    for (std::string_view name : solver_names()) {
+      Result<std::unique_ptr<Solver>> made = make_solver(name, s);
+      ASSERT_TRUE(made.ok());
+      Solver& solver = **made;
+      solver.constraints() = c;
+      const std::vector<double> q0 = pose.q;
+      EXPECT_EQ(solver.step(pose), INFINITY) << name;
+      const SolveResult r = solver.solve(pose);
+      EXPECT_FALSE(r.converged) << name;
+      EXPECT_EQ(r.residual, INFINITY) << name;
+      EXPECT_EQ(pose.q, q0) << name << ": a refused solve leaves the pose";
+    }
+  }
+  // the COM and an orientation target too
+  DlsSolver solver(s);
+  solver.constraints().com = {true, NAN, 0.0};
+  Pose pose(s);
+  EXPECT_FALSE(solver.solve(pose).converged);
+  solver.constraints().com = {};
+  Mat3 r(1.0);
+  r[1][2] = NAN;
+  solver.constraints().orientations.push_back({tip, r, 0.0});
+  EXPECT_EQ(solver.solve(pose).residual, INFINITY);
+}
+
+TEST(Dls, ResidualIsTheTrueDistanceWithoutDof) {
+  // a model with no DOF and a point 8.66 m from its target used to report "converged, residual 0"
+  std::vector<JointDesc> joints(1);
+  joints[0].name = joints[0].link.name = "a";
+  joints[0].type = JointType::kFixed;
+  joints[0].link.shapes.emplace_back();
+  Result<Skeleton> made = Skeleton::create("still", std::move(joints));
+  ASSERT_TRUE(made.ok()) << made.error();
+  const Skeleton& s = *made;
+  const double distance = std::sqrt(75.0);  // |(5, 5, 5)|
+  for (std::string_view name : solver_names()) {
+    Result<std::unique_ptr<Solver>> solver = make_solver(name, s);
+    if (!solver) continue;  // fabrik: no chain to reach with
+    (*solver)->constraints().pins.push_back({0, {0, 0, 0}, {5, 5, 5}});
+    Pose pose(s);
+    EXPECT_NEAR((*solver)->step(pose), distance, 1e-12) << name;
+    const SolveResult r = (*solver)->solve(pose);
+    EXPECT_FALSE(r.converged) << name;
+    EXPECT_NEAR(r.residual, distance, 1e-12) << name;
+  }
+}
+
+TEST(Dls, SolveRestoresTheGuardsDamping) {
+  // solve() lets the guard's damping fall to 1e-6 delta; it used to leave it there, so the next
+  // interactive step() ran almost undamped
+  const Model m = test::load_bundled("chain10.model");
+  const Skeleton& s = m.skeleton;
+  const int tip = s.find_link("link10");
+  DlsSolver solver(s);
+  solver.settings().restarts = false;
+  Pose pose(s);
+  pose.q.assign(10, 0.2);
+  forward_kinematics(s, pose);
+  // an unreachable target first raises the guard's damping above 1 (undone steps)
+  solver.constraints().pins.push_back({tip, {0, 0, 0.2}, {3.0, 0, 2.0}});
+  for (int i = 0; i < 200; ++i) solver.step(pose);
+  const double before = solver.damping_scale();
+  solver.constraints().pins[0].target = {0.8, 0, 1.2};  // reachable: the solve converges
+  const SolveResult r = solver.solve(pose);
+  ASSERT_TRUE(r.converged);
+  EXPECT_EQ(solver.damping_scale(), before);
+}
+
+TEST(Dls, RestartsAreACountNotAClock) {
+  // the default solve restarts a stalled attempt a fixed number of times, seeded per solver, so
+  // the answer does not depend on how fast the machine is; a wall-clock budget only when asked
+  const SolverSettings defaults;
+  EXPECT_EQ(defaults.budget_ms, 0.0);
+  EXPECT_EQ(defaults.max_restarts, kDefaultMaxRestarts);
+  const Model m = test::load_bundled("chain10.model");
+  const Skeleton& s = m.skeleton;
+  const int tip = s.find_link("link10");
+  std::vector<double> first_q;
+  for (int run = 0; run < 2; ++run) {
+    DlsSolver solver(s);
+    solver.settings().max_iterations = 100000;  // the count, not the step cap, ends it
+    solver.constraints().pins.push_back({tip, {0, 0, 0.2}, {0.5, 0, 4.0}});  // out of reach
+    Pose pose(s);
+    const SolveResult r = solver.solve(pose);
+    EXPECT_FALSE(r.converged);
+    EXPECT_EQ(r.attempts, 1 + kDefaultMaxRestarts);
+    if (run == 0) first_q = pose.q;
+    EXPECT_EQ(pose.q, first_q) << "the same solve, the same answer";
+  }
+  // the target one attempt misses (RestartsFindWhatOneAttemptMisses) is found without a clock
+  DlsSolver solver(s);
+  solver.settings().tolerance = 1e-6;
+  solver.constraints().pins.push_back({tip, {0, 0, 0.2}, {-0.384312, 0, -1.36661}});
+  Pose pose(s);
+  const SolveResult r = solver.solve(pose);
+  EXPECT_TRUE(r.converged) << r.residual << " after " << r.attempts << " attempts";
+  EXPECT_GT(r.attempts, 1);
+}
+
+TEST(Dls, HundredThousandJointChainSolves) {
+  // the under-determined path used to allocate an N x N matrix (N = 100,000: 80 GB) and abort;
+  // its memory is O(N M) now. A 2 m chain of 100,000 revolute joints, axes alternating x and y.
+  constexpr int kJoints = 100000;
+  constexpr double kLinkLength = 2.0 / kJoints;  // metres
+  std::vector<JointDesc> joints(kJoints);
+  for (int i = 0; i < kJoints; ++i) {
+    JointDesc& d = joints[static_cast<std::size_t>(i)];
+    d.name = d.link.name = "j" + std::to_string(i);
+    d.parent = i - 1;
+    d.center = {0, 0, kLinkLength * i};
+    d.axis = i % 2 == 0 ? Vec3(1, 0, 0) : Vec3(0, 1, 0);
+    d.link.mass = 1e-3;
+    d.mass_given = true;
+  }
+  Result<Skeleton> made = Skeleton::create("long", std::move(joints));
+  ASSERT_TRUE(made.ok()) << made.error();
+  const Skeleton& s = *made;
+  const int tip = s.link_count() - 1;
+  Pose pose(s);
+  DlsSolver solver(s);
+  solver.settings().max_iterations = 20;
+  solver.constraints().pins.push_back({tip, {0, 0, 0}, {0.3, -0.2, 1.7}});
+  const double before = solver.residual(pose);
+  const SolveResult r = solver.solve(pose);
+  EXPECT_TRUE(all_finite(pose.q));
+  EXPECT_LT(r.residual, 0.5 * before);
+  EXPECT_TRUE(solver.last_step().under_determined);
+  // two pins, one held, and the rest pull: the general m x m path
+  const int mid = kJoints / 2;
+  solver.constraints().pins.push_back(
+      {mid, {0, 0, 0}, point_world(pose, mid, {0, 0, 0}), 1.0, true});
+  solver.settings().rest_pull = 0.05;
+  const double two = solver.step(pose);
+  EXPECT_TRUE(all_finite(pose.q));
+  EXPECT_TRUE(std::isfinite(two));
+  EXPECT_EQ(solver.last_step().rows, 6);
+  EXPECT_EQ(solver.last_step().held_rows, 3);
 }
 
 }  // namespace

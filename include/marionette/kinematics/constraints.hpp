@@ -9,8 +9,14 @@
 // its `length` (metres): the displacement that rotation gives a point `length` from the link's
 // origin. That puts its rows in the same units as the position rows, so one damping and one
 // tolerance serve both; its Jacobian rows are length * the angular Jacobian.
+//
+// Every constraint is either held (a hard constraint: solved first) or pulled (soft, the
+// default: solved in the null space of the held ones, so that a pulled target out of reach never
+// moves a held point). dls.hpp describes the priority; the other solvers treat every constraint
+// as pulled (solvers.hpp).
 #pragma once
 
+#include <string>
 #include <vector>
 
 #include "marionette/kinematics/jacobian.hpp"
@@ -32,6 +38,7 @@ struct Pin {
   Vec3 p_body{0.0};
   Vec3 target{0.0};
   double weight = 1.0;
+  bool held = false;  // true: a hard constraint, solved before every pulled one
 };
 
 // Holds the world orientation of `link` at `target` (world_from_body rotation).
@@ -40,6 +47,7 @@ struct OrientationPin {
   Mat3 target{1.0};
   double length = 0.0;  // metres per radian; 0 = kOrientationLengthFraction * character size
   double weight = 1.0;
+  bool held = false;  // true: a hard constraint (an orientation hold)
 };
 
 // Holds the whole-body centre of mass's floor projection (x, y) at (x, y).
@@ -48,6 +56,7 @@ struct ComConstraint {
   double x = 0.0;
   double y = 0.0;
   double weight = 1.0;
+  bool held = false;  // true: a hard constraint (balance holds it so)
 };
 
 struct Constraints {
@@ -61,7 +70,28 @@ struct Constraints {
   int constraint_count() const {
     return static_cast<int>(pins.size() + orientations.size()) + (com.enabled ? 1 : 0);
   }
+  // Whether any constraint is held.
+  bool any_held() const;
 };
+
+// The largest error of the held and of the pulled constraints, metres (0 for a level without
+// constraints; a NaN error counts as +infinity).
+struct LevelErrors {
+  double held = 0.0;
+  double pulled = 0.0;
+};
+
+// Writes rows() flags, 1 for each row of a held constraint and 0 for a pulled one; returns the
+// number of held rows.
+int constraint_row_levels(const Constraints& c, char* held);
+
+// The largest error of each level, from the rows() errors constraint_errors wrote.
+LevelErrors level_errors(const Constraints& c, const double* errors);
+
+// Why the constraints cannot be solved for this skeleton ("pin 0: target is not finite",
+// "pin 2: no link 14"), or "" if they can: every link index in range, every number finite,
+// every weight > 0, every orientation target a rotation (finite). Solvers refuse such input.
+std::string constraint_problem(const Skeleton& skeleton, const Constraints& c);
 
 // Writes rows() row weights (each constraint's weight on its rows); returns false if all are 1.
 bool constraint_row_weights(const Constraints& c, double* weights);
@@ -70,8 +100,9 @@ bool constraint_row_weights(const Constraints& c, double* weights);
 double orientation_length(const Skeleton& skeleton, const OrientationPin& pin);
 
 // Writes rows() errors (target - current) and returns the largest Euclidean error of a single
-// constraint (a pin's 3 rows, the COM's 2 rows), metres; a NaN error counts as 0. Needs forward
-// kinematics done for the pose.
+// constraint (a pin's 3 rows, the COM's 2 rows), metres; a NaN error counts as +infinity (a
+// constraint whose error cannot be measured is not met). Needs forward kinematics done for the
+// pose.
 double constraint_errors(const Skeleton& skeleton, const Pose& pose, const Constraints& c,
                          double* errors);
 

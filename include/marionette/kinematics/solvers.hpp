@@ -13,6 +13,9 @@
 //   fabrik     forward and backward reaching [AL11],   one   no      no   no       yes(3)
 //              serial chains only (4)
 //
+// Held constraints (constraints.hpp) have priority over pulled ones in dls only; the other methods
+// solve every constraint as pulled.
+//
 // (1) in scaled coordinates: the per-singular-vector clamps bound W^(1/2) dtheta, not dtheta.
 // (2) as stiffness: a DOF of weight w takes min_w / w of its own optimal update.
 // (3) by clamping each joint's update, not by the method's own constraint handling.
@@ -59,6 +62,10 @@ namespace marionette {
 // fraction of Skeleton::characteristic_length().
 constexpr double kAutoTargetStepFraction = 0.1;
 
+// dls: random restarts of a stalled solve() by default (a count, so that the same solve gives the
+// same answer on any machine, however loaded).
+constexpr int kDefaultMaxRestarts = 8;
+
 // The settings of every solver; a field a method does not use is ignored by it.
 struct SolverSettings {
   double damping = 1e-3;         // dls: delta, length^2
@@ -75,7 +82,9 @@ struct SolverSettings {
   bool adaptive_damping = true;  // dls: its error-decrease guard (dls.hpp); off = Buss's DLS
   double rest_pull = 0.0;        // dls: g, fraction of (q_rest - q) pulled per step; 0 = off
   bool restarts = true;          // dls: solve()'s random restarts when stalled (dls.hpp)
-  double budget_ms = 5.0;        // dls: time budget for the restarts, milliseconds
+  int max_restarts = kDefaultMaxRestarts;  // dls: restarts at most (when budget_ms is 0)
+  double budget_ms = 0.0;  // dls: > 0: restart until this much wall-clock time is spent instead
+                           // (milliseconds; the answer then depends on the machine's speed)
 };
 
 struct SolveResult {

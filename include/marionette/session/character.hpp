@@ -71,7 +71,7 @@ class Character {
   // model's motion (its clip if it has one, else its sine animation: sample_model_motion);
   // inverse mode takes ik_steps_per_frame() solver steps toward the constraints, if any. With
   // `support`, each step first moves the COM target into the support polygon (balance.hpp).
-  void update(double dt, const SupportBalance* support);
+  void update(double dt, SupportBalance* support);
 
   // The constraints the solvers work toward: the pins, the COM.
   Constraints& constraints() { return solver_->constraints(); }
@@ -114,7 +114,7 @@ class Character {
   PickHit pick(const OrbitCamera& camera, const Viewport& viewport, const Vec2& pixel) const;
 
  private:
-  void step_solver(const SupportBalance* support);
+  void step_solver(SupportBalance* support);
 
   std::unique_ptr<Model> model_;  // on the heap: the solver refers to its skeleton
   std::unique_ptr<DlsSolver> solver_;

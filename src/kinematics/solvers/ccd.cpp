@@ -53,6 +53,7 @@ class CcdSolver final : public Solver {
 
   double step(Pose& pose) override {
     last_joint_step_ = 0.0;
+    if (!constraint_problem(skeleton_, constraints_).empty()) return INFINITY;  // refused
     if (!unsupported().empty() || constraints_.pins.empty()) return residual(pose);
     const int n = skeleton_.dof_count();
     q_before_.assign(pose.q.begin(), pose.q.end());

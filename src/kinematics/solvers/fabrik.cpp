@@ -47,6 +47,7 @@ class FabrikSolver final : public Solver {
 
   double step(Pose& pose) override {
     last_joint_step_ = 0.0;
+    if (!constraint_problem(skeleton_, constraints_).empty()) return INFINITY;  // refused
     if (!unsupported().empty()) return residual(pose);
     const Pin& pin = constraints_.pins[0];
     chain_.clear();

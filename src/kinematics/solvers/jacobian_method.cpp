@@ -44,7 +44,10 @@ double JacobianMethod::step(Pose& pose) {
   for (int r = 0; r < 3 * three_row; r += 3) blocks_.push_back(r);
   if (constraints_.com.enabled) blocks_.push_back(m - 2);
   blocks_.push_back(m);
-  if (m == 0 || n == 0) return 0.0;
+  if (m == 0) return 0.0;
+  // refused input leaves the pose; with no DOF the residual is what it is
+  if (!constraint_problem(skeleton_, constraints_).empty()) return INFINITY;
+  if (n == 0) return residual(pose);
 
   // errors, each constraint's clamped to the per-step cap
   const double before = constraint_errors(skeleton_, pose, constraints_, error_.data());

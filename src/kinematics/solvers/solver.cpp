@@ -1,6 +1,7 @@
 // The Solver interface's shared parts: solve() as a loop of step(), the residual, the weights,
 // and make_solver.
 #include <array>
+#include <cmath>
 
 #include "marionette/kinematics/dls.hpp"
 #include "solver_internal.hpp"
@@ -28,6 +29,10 @@ double Solver::residual(const Pose& pose) {
 
 SolveResult Solver::solve(Pose& pose) {
   SolveResult result;
+  if (!constraint_problem(skeleton_, constraints_).empty()) {
+    result.residual = INFINITY;  // refused: the pose is left alone
+    return result;
+  }
   result.residual = residual(pose);
   if (!unsupported().empty()) return result;
   int still = 0;
