@@ -40,6 +40,9 @@ constexpr double kSolveMinDampingScale = 1e-6;
 // within kStallWindow steps has stalled and is abandoned for a new seed; with a time budget the
 // clock is read every kClockEvery steps.
 constexpr int kStallWindow = 50;
+// Comparing restarts, a held level this close counts as met (metres): an attempt cut short with
+// its held points a micrometre off loses to one that holds them.
+constexpr double kHeldMet = 1e-9;
 constexpr double kStallImprovement = 0.01;
 constexpr int kClockEvery = 16;
 
@@ -365,14 +368,23 @@ SolveResult DlsSolver::solve_once(Pose& pose, int max_iterations, bool give_up,
   damping_growth_ = kInitialDampingGrowth;
   result.residual = residual(pose);
   int still = 0;
-  double window_start = result.residual;  // residual at the start of the stall window
+  const bool two_levels = constraints_.any_held();
+  const auto held_error = [&] {
+    if (!two_levels) return 0.0;
+    errors(pose, false);
+    return level_errors(constraints_, error_.data()).held;
+  };
+  double window_start = result.residual;  // the residual at the start of the stall window
   while (result.residual > settings_.tolerance && result.iterations < max_iterations) {
     result.residual = step(pose);
     ++result.iterations;
     if (settled(last_joint_step_, still)) break;
-    // stalled (too little progress to be worth another seed's steps), or out of time
+    // stalled (too little progress to be worth another seed's steps, and the held level met: it
+    // takes the pulled level's drift back once that settles), or out of time
     if (give_up && result.iterations % kStallWindow == 0) {
-      if (result.residual > (1.0 - kStallImprovement) * window_start) break;
+      const double held = held_error();
+      const bool held_settled = held <= kHeldMet;
+      if (held_settled && result.residual > (1.0 - kStallImprovement) * window_start) break;
       window_start = result.residual;
     }
     if (deadline && result.iterations % kClockEvery == 0 && Clock::now() >= *deadline) break;
@@ -431,6 +443,18 @@ SolveResult DlsSolver::solve(Pose& pose) {
 
   // stalled: random restarts (a count, or within the time budget), keeping the best pose;
   // max_iterations caps the steps of all attempts together
+  // attempts compare held level first: one that meets its held constraints beats one that does
+  // not, whatever the pulled residual (a restart must not trade a held point for a pulled one)
+  const auto held_error = [&] {
+    errors(pose, false);
+    return level_errors(constraints_, error_.data()).held;
+  };
+  const auto better = [&](const SolveResult& r, double held, double best_held) {
+    const bool met = held <= kHeldMet, best_met = best_held <= kHeldMet;
+    if (met != best_met) return met;
+    return met ? r.residual < best.residual : held < best_held;
+  };
+  double best_held = held_error();
   std::vector<double> best_q = pose.q;
   int iterations = best.iterations, attempts = 1;
   const auto more = [&] {
@@ -443,8 +467,9 @@ SolveResult DlsSolver::solve(Pose& pose) {
     const SolveResult r = solve_once(pose, settings_.max_iterations - iterations, true, clock);
     iterations += r.iterations;
     ++attempts;
-    if (r.residual < best.residual) {
+    if (const double held = held_error(); better(r, held, best_held)) {
       best = r;
+      best_held = held;
       best_q = pose.q;
     }
     if (r.converged) break;
