@@ -2,6 +2,7 @@
 #include <chrono>
 #include <cstdio>
 #include <ostream>
+#include <string_view>
 
 #include "marionette/commandline/cli_values.hpp"
 #include "marionette/commandline/command.hpp"
@@ -12,6 +13,10 @@
 
 namespace marionette::cli {
 namespace {
+
+// Upper bounds of the restart options.
+constexpr int kMaxRestartsOption = 10000;
+constexpr double kMaxBudgetMs = 60000.0;  // one minute
 
 int bad(std::ostream& err, const std::string& message) {
   err << "marionette solve: " << message << '\n';
@@ -39,22 +44,32 @@ int run(const ParsedArgs& args, std::ostream& out, std::ostream& err) {
   DlsSolver solver(s);
   SolverSettings& settings = solver.settings();
   settings.damping = model->damping;
-  for (const std::string& text : args.all("pin")) {
-    Result<Pin> pin = parse_pin(text, s);
-    if (!pin) return bad(err, pin.error());
-    solver.constraints().pins.push_back(*pin);
+  // --hold: held (solved first: a pulled target out of reach never moves them), then --pin:
+  // pulled; the JSON lists them in that order
+  for (const char* option : {"hold", "pin"}) {
+    for (const std::string& text : args.all(option)) {
+      Result<Pin> pin = parse_pin(text, s);
+      if (!pin) return bad(err, pin.error());
+      pin->held = std::string_view(option) == "hold";
+      solver.constraints().pins.push_back(*pin);
+    }
   }
-  for (const std::string& text : args.all("orient")) {
-    // LINK=rx,ry,rz: the link's world orientation as a rotation vector (radians)
-    const std::size_t eq = text.find('=');
-    const int link = eq == std::string::npos ? -1 : s.find_link(text.substr(0, eq));
-    if (eq == std::string::npos)
-      return bad(err, "--orient: expected LINK=rx,ry,rz, got " + marionette::quoted(text));
-    if (link < 0)
-      return bad(err, "--orient: unknown link " + marionette::quoted(text.substr(0, eq)));
-    auto r = parse_exact_list(text.substr(eq + 1), 3, "--orient", "a rotation vector rx,ry,rz");
-    if (!r) return bad(err, r.error());
-    solver.constraints().orientations.push_back({link, exp_so3({(*r)[0], (*r)[1], (*r)[2]}), 0.0});
+  for (const char* option : {"orient", "hold-orient"}) {
+    const std::string name = std::string("--") + option;
+    for (const std::string& text : args.all(option)) {
+      // LINK=rx,ry,rz: the link's world orientation as a rotation vector (radians)
+      const std::size_t eq = text.find('=');
+      const int link = eq == std::string::npos ? -1 : s.find_link(text.substr(0, eq));
+      if (eq == std::string::npos)
+        return bad(err, name + ": expected LINK=rx,ry,rz, got " + marionette::quoted(text));
+      if (link < 0)
+        return bad(err, name + ": unknown link " + marionette::quoted(text.substr(0, eq)));
+      auto r = parse_exact_list(text.substr(eq + 1), 3, name.c_str(), "a rotation vector rx,ry,rz");
+      if (!r) return bad(err, r.error());
+      const bool held = std::string_view(option) == "hold-orient";
+      solver.constraints().orientations.push_back(
+          {link, exp_so3({(*r)[0], (*r)[1], (*r)[2]}), 0.0, 1.0, held});
+    }
   }
   if (const auto com = args.get("com-xy")) {
     auto xy = parse_exact_list(*com, 2, "--com-xy", "x,y");
@@ -62,7 +77,7 @@ int run(const ParsedArgs& args, std::ostream& out, std::ostream& err) {
     solver.constraints().com = {true, (*xy)[0], (*xy)[1]};
   }
   if (solver.constraints().rows() == 0)
-    return bad(err, "nothing to solve: give --pin, --orient or --com-xy");
+    return bad(err, "nothing to solve: give --pin, --hold, --orient, --hold-orient or --com-xy");
 
   Result<double> damping = positive_option(args, "damping", settings.damping);
   if (!damping) return bad(err, damping.error());
@@ -76,13 +91,22 @@ int run(const ParsedArgs& args, std::ostream& out, std::ostream& err) {
       return bad(err, "--rest-pull: expected a number in [0, 1], got " + marionette::quoted(*g));
     settings.rest_pull = *v;
   }
+  // restarts: a count by default (the same answer on any machine), wall clock only when asked
+  if (const auto c = args.get("restarts")) {
+    const auto v = parse_count(*c);
+    if (!v || *v > kMaxRestartsOption)
+      return bad(err, "--restarts: expected a whole number from 0 to " +
+                          std::to_string(kMaxRestartsOption) + ", got " + marionette::quoted(*c));
+    settings.max_restarts = *v;
+  }
   if (const auto b = args.get("budget-ms")) {
     const auto v = parse_number(*b);
-    if (!v || *v < 0.0)
-      return bad(err, "--budget-ms: expected milliseconds >= 0, got " + marionette::quoted(*b));
+    if (!v || *v < 0.0 || *v > kMaxBudgetMs)
+      return bad(err, "--budget-ms: expected milliseconds from 0 to " +
+                          format_number(kMaxBudgetMs) + ", got " + marionette::quoted(*b));
     settings.budget_ms = *v;
-    settings.restarts = *v > 0.0;
   }
+  settings.restarts = settings.budget_ms > 0.0 || settings.max_restarts > 0;
   if (const auto it = args.get("iterations")) {
     const auto v = parse_count(*it);
     if (!v || *v == 0)
@@ -111,8 +135,13 @@ int run(const ParsedArgs& args, std::ostream& out, std::ostream& err) {
   Result<std::unique_ptr<Solver>> other = make_solver(solver_name, s);
   if (!other) return bad(err, "--solver: " + other.error());
   if (solver_name != "dls") {
-    if (args.has("rest-pull") || args.has("budget-ms"))
-      return bad(err, "--solver " + solver_name + ": --rest-pull and --budget-ms are dls options");
+    if (args.has("rest-pull") || args.has("budget-ms") || args.has("restarts"))
+      return bad(err, "--solver " + solver_name +
+                          ": --rest-pull, --restarts and --budget-ms are dls options");
+    if (solver.constraints().any_held())
+      return bad(err, "--solver " + solver_name +
+                          ": --hold and --hold-orient need dls (the other methods solve every "
+                          "constraint as pulled)");
     Solver& o = **other;
     o.settings().damping = settings.damping;
     o.settings().tolerance = settings.tolerance;
@@ -141,6 +170,7 @@ int run(const ParsedArgs& args, std::ostream& out, std::ostream& err) {
       const double t[3] = {pin.target.x, pin.target.y, pin.target.z};
       const double r[3] = {reached.x, reached.y, reached.z};
       j.begin_object().key("link").value(s.link(pin.link).name);
+      j.key("held").value(pin.held);
       j.key("target").numbers(t).key("reached").numbers(r).end_object();
     }
     j.end_array();
@@ -173,15 +203,26 @@ Command solve_command() {
       "marionette solve --model FILE --pin LINK:lx,ly,lz=wx,wy,wz [--pin ...] [options] [--json]",
       "Moves the body points lx,ly,lz (in LINK's body frame) to the world targets wx,wy,wz\n"
       "with damped least squares (or the --solver method), from --q0 (default: the rest pose),\n"
-      "until every constraint is within --tol metres or --iterations steps have run. Exit\n"
-      "status 0 whether or not it converged (the output says which); 2 for bad input.",
+      "until every constraint is within --tol metres or --iterations steps have run. --hold and\n"
+      "--hold-orient constraints are solved first and --pin / --orient ones in what they leave\n"
+      "free, so a pulled target out of reach never moves a held point. The answer does not\n"
+      "depend on the machine's speed unless --budget-ms is given. Exit status 0 whether or not\n"
+      "it converged (the output says which); 2 for bad input.",
       {{"model", "FILE", "model file (.model), or the name of a bundled model (arm2)", false, true},
-       {"pin", "LINK:lx,ly,lz=wx,wy,wz", "pin a body point to a world target", true},
-       {"orient", "LINK=rx,ry,rz", "also hold LINK's world orientation (a rotation vector)", true},
+       {"pin", "LINK:lx,ly,lz=wx,wy,wz", "pull a body point toward a world target", true},
+       {"hold", "LINK:lx,ly,lz=wx,wy,wz",
+        "hold a body point at a world target: solved first, so no --pin moves it", true},
+       {"orient", "LINK=rx,ry,rz", "also pull LINK's world orientation (a rotation vector)", true},
+       {"hold-orient", "LINK=rx,ry,rz", "hold LINK's world orientation (solved first)", true},
        {"com-xy", "x,y", "also hold the centre of mass's floor projection at x,y"},
        {"rest-pull", "G",
         "pull redundant DOF toward the rest pose, G in [0, 1] per step (default 0)"},
-       {"budget-ms", "MS", "time for random restarts when the solve stalls (default 5; 0 = none)"},
+       {"restarts", "N",
+        "random restarts when the solve stalls (default " + std::to_string(kDefaultMaxRestarts) +
+            ", seeded: the same answer on every machine; 0 = none)"},
+       {"budget-ms", "MS",
+        "restart until this much wall-clock time is spent instead of --restarts times (default "
+        "0 = off; the answer then depends on the machine's speed)"},
        {"solver", "NAME",
         "IK method: dls (default), transpose, pinv, sdls, ccd or fabrik (see 'marionette "
         "compare')"},
@@ -190,7 +231,7 @@ Command solve_command() {
        {"q0", "a,b,...", "starting joint values, one per DOF (default: rest pose)"},
        {"iterations", "N", "iteration cap (default 1000)"},
        {"tol", "T", "convergence tolerance in metres (default 1e-9)"},
-       {"json", "", "print JSON"}},
+       {"json", "", "print JSON (the --hold pins first, each with \"held\")"}},
       run};
 }
 

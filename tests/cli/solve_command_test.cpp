@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "json_reader.hpp"
+#include "marionette/kinematics/solvers.hpp"
 #include "run_command.hpp"
 
 namespace marionette {
@@ -94,14 +95,16 @@ TEST(SolveCommand, BadInputExitsTwoWithOneLine) {
        "marionette solve: --iterations: expected a positive whole number, got '0'\n"},
       {"--model arm2" + p + " --com-xy 1",
        "marionette solve: --com-xy: expected 2 numbers (x,y), got 1\n"},
-      {"--model arm2", "marionette solve: nothing to solve: give --pin, --orient or --com-xy\n"},
+      {"--model arm2",
+       "marionette solve: nothing to solve: give --pin, --hold, --orient, --hold-orient or "
+       "--com-xy\n"},
       {"--model arm2 --orient forearm",
        "marionette solve: --orient: expected LINK=rx,ry,rz, got 'forearm'\n"},
       {"--model arm2 --orient hand=0,0,0", "marionette solve: --orient: unknown link 'hand'\n"},
       {"--model arm2" + p + " --rest-pull 2",
        "marionette solve: --rest-pull: expected a number in [0, 1], got '2'\n"},
       {"--model arm2" + p + " --budget-ms -1",
-       "marionette solve: --budget-ms: expected milliseconds >= 0, got '-1'\n"},
+       "marionette solve: --budget-ms: expected milliseconds from 0 to 60000, got '-1'\n"},
       {"--model " + test::test_data_dir() + "/malformed.model" + p,
        "marionette solve: " + test::test_data_dir() +
            "/malformed.model:7: expected 3 numbers x y z after 'axis', got 2 values\n"},
@@ -136,17 +139,60 @@ TEST(SolveCommand, OrientationRestPullAndRestarts) {
   EXPECT_FALSE((*d2)["converged"].boolean);
   EXPECT_GT((*d2)["attempts"].number, 1);
   const auto none = run_command(
-      marionette_exe() + " solve --model arm2 --pin forearm:0.7,0,0=5,0,1 --budget-ms 0 --json");
+      marionette_exe() + " solve --model arm2 --pin forearm:0.7,0,0=5,0,1 --restarts 0 --json");
   const auto d3 = test::parse_json(none.out);
   ASSERT_TRUE(d3.has_value()) << none.out;
   EXPECT_EQ((*d3)["attempts"].number, 1);
 }
 
+TEST(SolveCommand, TheDefaultAnswerDoesNotDependOnTheClock) {
+  // no wall-clock budget by default: a fixed number of seeded restarts, the same q every time
+  const std::string cmd =
+      marionette_exe() + " solve --model chain10 --pin link10:0,0,0.2=0.5,0,4 --json";
+  const auto a = run_command(cmd), b = run_command(cmd);
+  const auto da = test::parse_json(a.out), db = test::parse_json(b.out);
+  ASSERT_TRUE(da.has_value() && db.has_value()) << a.out << b.err;
+  EXPECT_EQ((*da)["attempts"].number, 1 + kDefaultMaxRestarts);
+  EXPECT_EQ((*da)["q"].numbers(), (*db)["q"].numbers());
+  const auto help = run_command(marionette_exe() + " solve --help");
+  EXPECT_NE(help.out.find("the same answer on every machine"), std::string::npos) << help.out;
+}
+
+TEST(SolveCommand, HeldPinsStayWhileAPulledOneIsOutOfReach) {
+  // the case: the humanoid's feet held where they stand, the left hand pulled 3 m above
+  // its reach; the feet used to be pulled 0.59 m off their pins
+  const auto r =
+      run_command(marionette_exe() +
+                  " solve --model humanoid --hold left_foot:0,-0.07,-0.075=0.095,-0.065,0"
+                  " --hold right_foot:0,-0.07,-0.075=-0.095,-0.065,0"
+                  " --pin left_hand:0,0,-0.1=0.24,0,5 --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto doc = test::parse_json(r.out);
+  ASSERT_TRUE(doc.has_value()) << r.out;
+  EXPECT_FALSE((*doc)["converged"].boolean);
+  const auto& pins = (*doc)["pins"];
+  ASSERT_EQ(pins.size(), 3u);
+  for (std::size_t i = 0; i < 2; ++i) {
+    EXPECT_TRUE(pins[i]["held"].boolean);
+    const auto t = pins[i]["target"].numbers(), reached = pins[i]["reached"].numbers();
+    EXPECT_LE(std::hypot(t[0] - reached[0], t[1] - reached[1], t[2] - reached[2]), 1e-9) << i;
+  }
+  EXPECT_FALSE(pins[2]["held"].boolean);
+  EXPECT_GT(pins[2]["reached"].numbers()[2], 2.0);  // the hand is up
+  // held constraints need dls
+  const auto other = run_command(marionette_exe() +
+                                 " solve --model chain10 --hold link10:0,0,0.2=0.3,0,1.8"
+                                 " --solver transpose");
+  EXPECT_EQ(other.exit_code, 2);
+  EXPECT_NE(other.err.find("need dls"), std::string::npos) << other.err;
+}
+
 TEST(SolveCommand, HelpListsEveryOption) {
   const auto r = run_command(marionette_exe() + " solve --help");
   ASSERT_EQ(r.exit_code, 0);
-  for (const char* opt : {"--model", "--pin", "--orient", "--com-xy", "--rest-pull", "--budget-ms",
-                          "--damping", "--weights", "--q0", "--iterations", "--tol", "--json"})
+  for (const char* opt : {"--model", "--pin", "--hold", "--orient", "--hold-orient", "--com-xy",
+                          "--rest-pull", "--restarts", "--budget-ms", "--damping", "--weights",
+                          "--q0", "--iterations", "--tol", "--json"})
     EXPECT_NE(r.out.find(opt), std::string::npos) << opt;
 }
 

@@ -53,7 +53,8 @@ TEST(SolveSolverOption, RefusalsExitTwoWithOneLine) {
       {pin + " --pin link5:0,0,0=0.2,0,0.8 --solver fabrik",
        "marionette solve: --solver: fabrik: needs exactly one pin (2 given)\n"},
       {pin + " --rest-pull 0.1 --solver pinv",
-       "marionette solve: --solver pinv: --rest-pull and --budget-ms are dls options\n"},
+       "marionette solve: --solver pinv: --rest-pull, --restarts and --budget-ms are dls "
+       "options\n"},
   };
   for (const Case& c : cases) {
     const auto r = run_command(marionette_exe() + " solve" + c.args);
