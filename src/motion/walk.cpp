@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <span>
 
 #include "marionette/kinematics/end_effectors.hpp"
 
@@ -17,9 +18,12 @@ constexpr double kStepHeightFraction = 0.05;
 // The rest pull the controller gives the solver when it has none, so arms, spine and the joints of
 // long legs drift back to a natural pose instead of wandering while the feet are pinned.
 constexpr double kWalkRestPull = 0.05;
-// The body pin gives way to the feet and the balance rows: the body may lag or dip a little when
-// the legs cannot reach, a foot in stance must not slide.
+// The body pin gives way to the other pulled pins (swing feet, the head): the body may lag or dip
+// a little when the legs cannot reach (it is pulled; the stance feet are held).
 constexpr double kBodyWeight = 0.5;
+// The COM rows while walking: pulled, as heavy as a stance foot (WalkSettings::stance_weight), so
+// the body gives way to both.
+constexpr double kBalanceRowWeight = 30.0;
 // Walking starts from standing: the speed ramps up over this many gait cycles.
 constexpr double kStartCycles = 1.0;
 
@@ -79,7 +83,8 @@ std::vector<WalkLeg> find_legs(const Skeleton& skeleton) {
 }
 
 Result<WalkController> WalkController::create(const Skeleton& skeleton, DlsSolver& solver,
-                                              Pose& pose, WalkSettings settings) {
+                                              Pose& pose, WalkSettings settings,
+                                              const std::vector<Pin>& keep) {
   if (skeleton.joint_type(0) != JointType::kFree)
     return make_error("walking needs a free root joint (the body must travel); '" +
                       skeleton.joint_name(0) + "' is " + joint_type_name(skeleton.joint_type(0)));
@@ -92,11 +97,12 @@ Result<WalkController> WalkController::create(const Skeleton& skeleton, DlsSolve
   if (!(settings.cycle > 0.0)) settings.cycle = std::sqrt(size);
   if (!(settings.step_height > 0.0)) settings.step_height = kStepHeightFraction * size;
   settings.duty = std::clamp(settings.duty, 0.5, 0.95);
-  return WalkController(skeleton, solver, pose, settings, std::move(legs));
+  return WalkController(skeleton, solver, pose, settings, std::move(legs), keep);
 }
 
 WalkController::WalkController(const Skeleton& skeleton, DlsSolver& solver, Pose& pose,
-                               WalkSettings settings, std::vector<WalkLeg> legs)
+                               WalkSettings settings, std::vector<WalkLeg> legs,
+                               const std::vector<Pin>& keep)
     : skeleton_(skeleton),
       solver_(solver),
       pose_(pose),
@@ -106,7 +112,13 @@ WalkController::WalkController(const Skeleton& skeleton, DlsSolver& solver, Pose
   const Vec3 root = pose_.world_from_body[0].translation;
   body_ = Vec3(root.x, root.y, 0.0);
   body_height_ = root.z;
-  // body pin and orientation first, then one pin (and for flat feet an orientation) per leg
+  // the links the walker drives: the root and every link of a leg (those a foot hangs from)
+  std::vector<char> driven(static_cast<std::size_t>(skeleton_.link_count()), 0);
+  driven[0] = 1;
+  for (const WalkLeg& leg : legs_)
+    for (int j = leg.link; j > 0; j = skeleton_.parent(j)) driven[j] = 1;
+  // body pin (pulled) and orientation (held) first, then one held pin (and for flat feet a held
+  // orientation) per leg
   Constraints& c = solver_.constraints();
   c = Constraints{};
   c.pins.push_back({0, Vec3(0.0), root, kBodyWeight});
@@ -120,6 +132,30 @@ WalkController::WalkController(const Skeleton& skeleton, DlsSolver& solver, Pose
     if (leg.flat)
       c.orientations.push_back({leg.link, pose_.world_from_body[leg.link].rotation, 0.0, 1.0});
   }
+  // the kept pins, in the heading frame (the heading is 0 at the start)
+  for (const Pin& pin : keep) {
+    if (pin.link < 0 || pin.link >= skeleton_.link_count() || driven[pin.link]) continue;
+    kept_.push_back(pin.target - body_);
+    Pin riding = pin;
+    riding.held = false;  // one level with the feet: a hand must not make a stance foot slide
+    c.pins.push_back(riding);
+  }
+  // the head: the highest leaf at rest that is not on a leg, kept level
+  double highest = -INFINITY;
+  for (const EndEffector& e : end_effectors(skeleton_)) {
+    const double z = point_world(pose_, e.link, e.p_body).z;
+    if (!driven[e.link] && z > highest) highest = z, head_ = e.link;
+  }
+  // the head and the trunk links under it (not the root: it has its own) kept as they stand,
+  // turned with the heading
+  for (int j = head_; j > 0; j = skeleton_.parent(j)) {
+    upright_.push_back(static_cast<int>(c.orientations.size()));
+    upright_rest_.push_back(pose_.world_from_body[j].rotation);
+    c.orientations.push_back(
+        {j, pose_.world_from_body[j].rotation, 0.0, settings_.upright_weight, false});
+  }
+  balance_.weight = kBalanceRowWeight;
+  balance_.hysteresis = 0.0;
   if (solver_.settings().rest_pull <= 0.0) solver_.settings().rest_pull = kWalkRestPull;
 }
 
@@ -156,6 +192,12 @@ void WalkController::update(double dt) {
   Constraints& c = solver_.constraints();
   c.pins[0].target = body_ + Vec3(0, 0, body_height_);
   c.orientations[0].target = heading_rotation();
+  for (std::size_t u = 0; u < upright_.size(); ++u)
+    c.orientations[static_cast<std::size_t>(upright_[u])].target =
+        heading_rotation() * upright_rest_[u];
+  // the kept pins ride along in the heading frame
+  for (std::size_t k = 0; k < kept_.size(); ++k)
+    c.pins[1 + legs_.size() + k].target = body_ + heading_rotation() * kept_[k];
 
   // each foot: held at its foothold in stance, along its arc in swing
   const double swing_time = (1.0 - settings_.duty) * settings_.cycle;
@@ -179,7 +221,8 @@ void WalkController::update(double dt) {
     }
     stance_[l] = stance ? 1 : 0;
     if (legs_[l].flat) {
-      // a flat foot keeps the orientation it landed with; in swing it turns with the heading
+      // a flat foot keeps the orientation it landed with (held); in swing it turns with the
+      // heading (pulled)
       if (!stance) c.orientations[orientation].target = heading_rotation();
       ++orientation;
       if (stance)
@@ -191,11 +234,15 @@ void WalkController::update(double dt) {
   }
   support_ = convex_hull(support_);
 
-  // pose: a few IK steps, keeping the COM over the stance soles
-  SupportBalance balance;
+  // pose: a few IK steps, keeping the COM over the stance soles (pulled rows, as heavy as the
+  // stance feet)
   for (int i = 0; i < settings_.ik_steps; ++i) {
-    if (settings_.balance && !support_.empty())
-      hold_com_in_polygon(skeleton_, pose_, support_, c.com, balance);
+    if (settings_.balance && !support_.empty()) {
+      hold_com_in_polygon(skeleton_, pose_, support_, c.com, balance_);
+      c.com.held = false;
+    } else {
+      c.com.enabled = false;
+    }
     solver_.step(pose_);
   }
   for (std::size_t l = 0; l < legs_.size(); ++l)

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "test_models.hpp"
@@ -116,6 +117,68 @@ TEST(Walk, NeedsAFreeRootAndLegs) {
   const Result<WalkController> r = WalkController::create(arm.skeleton, solver, pose);
   ASSERT_FALSE(r.ok());
   EXPECT_EQ(r.error(), "walking needs a free root joint (the body must travel); 'base' is fixed");
+}
+
+// The angle between a link's body z axis and the world's vertical, degrees.
+double tilt_degrees(const Pose& pose, int link) {
+  const Vec3 z = pose.world_from_body[link].rotation * Vec3(0, 0, 1);
+  return std::acos(std::clamp(z.z, -1.0, 1.0)) * 180.0 / kPi;
+}
+
+TEST(Walk, HumanoidWalksTenSecondsUprightWithItsHeadLevel) {
+  // the issue: the walking humanoid threw its head back and leaned its trunk hard to one side;
+  // over a 10 s walk (turning for the second half) its trunk stays within 10 degrees of upright
+  // and its head within 10 degrees of level
+  constexpr double kUpright = 10.0;  // degrees
+  Walk w("humanoid.model");
+  const Skeleton& s = w.model.skeleton;
+  Result<WalkController> made = WalkController::create(s, w.solver, w.pose);
+  ASSERT_TRUE(made.ok()) << made.error();
+  WalkController& walk = *made;
+  ASSERT_EQ(walk.head(), s.find_link("head"));
+  double trunk = 0.0, head = 0.0;
+  for (int frame = 0; frame < 600; ++frame) {
+    if (frame == 300) walk.settings().turn_rate = 0.5;
+    walk.update(kFrame);
+    for (const char* link : {"abdomen", "chest"})
+      trunk = std::max(trunk, tilt_degrees(w.pose, s.find_link(link)));
+    head = std::max(head, tilt_degrees(w.pose, walk.head()));
+  }
+  EXPECT_GT(walk.distance(), 2.0);
+  EXPECT_LE(trunk, kUpright);
+  EXPECT_LE(head, kUpright);
+  EXPECT_LE(walk.max_stance_error(), kStanceSlip);
+}
+
+TEST(Walk, KeptPinsRideAlongWithTheBody) {
+  // a held pin on the raised left hand stays where it is relative to the body; one on a foot is
+  // the walker's to drive and is dropped
+  Walk w("humanoid.model");
+  const Skeleton& s = w.model.skeleton;
+  const int hand = s.find_link("left_hand"), foot = s.find_link("left_foot");
+  const Vec3 raised = point_world(w.pose, hand, {0, 0, -0.1}) + Vec3(0.1, -0.2, 0.3);
+  const std::vector<Pin> keep = {
+      {hand, {0, 0, -0.1}, raised, 1.0, true},
+      {foot, Vec3(0.0), point_world(w.pose, foot, Vec3(0.0)), 1.0, true}};
+  Result<WalkController> made = WalkController::create(s, w.solver, w.pose, {}, keep);
+  ASSERT_TRUE(made.ok()) << made.error();
+  WalkController& walk = *made;
+  EXPECT_EQ(walk.kept_pins(), 1);
+  const Vec3 offset = raised - w.pose.world_from_body[0].translation;
+  double worst = 0.0, drift = 0.0;
+  for (int frame = 0; frame < 300; ++frame) {
+    walk.update(kFrame);
+    if (frame < 60) continue;  // the arm first goes up
+    const Pin& riding = w.solver.constraints().pins.back();
+    const Vec3 at = point_world(w.pose, hand, {0, 0, -0.1});
+    worst = std::max(worst, norm(at - riding.target));
+    drift = std::max(drift, norm(at - w.pose.world_from_body[0].translation - offset));
+  }
+  EXPECT_GT(walk.distance(), 1.0);
+  // the hand follows its riding target (the body path's frame); the pelvis sways and lags that
+  // path, so relative to the pelvis the hand moves more (measured: up to 0.16 m)
+  EXPECT_LE(worst, 0.01);
+  RecordProperty("hand_from_pelvis_drift_m", std::to_string(drift));
 }
 
 }  // namespace
