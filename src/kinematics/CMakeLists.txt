@@ -9,6 +9,7 @@ marionette_add_layer(kinematics
   forward_kinematics.cpp
   jacobian.cpp
   limit_locking.cpp
+  pin_diagnosis.cpp
   skeleton.cpp
   solvers/ccd.cpp
   solvers/fabrik.cpp

@@ -40,6 +40,10 @@ constexpr double kSolveMinDampingScale = 1e-6;
 // within kStallWindow steps has stalled and is abandoned for a new seed; with a time budget the
 // clock is read every kClockEvery steps.
 constexpr int kStallWindow = 50;
+// The held level's damping may fall to this factor of delta even in step(): delta is the user's
+// choice of smoothness for what is pulled, a held point must not lag (it is a hard constraint);
+// the guard raises it again where the held rows' own correction fails (near a singularity).
+constexpr double kHeldMinDampingScale = 1e-3;
 // Comparing restarts, a held level this close counts as met (metres): an attempt cut short with
 // its held points a micrometre off loses to one that holds them.
 constexpr double kHeldMet = 1e-9;
@@ -299,7 +303,8 @@ double DlsSolver::step(Pose& pose) {
     const double t = 2.0 * rho - 1.0;
     damping_scale_ =
         std::max(min_damping_scale_, damping_scale_ * std::max(kMinDampingShrink, 1.0 - t * t * t));
-    held_scale_ = std::max(min_damping_scale_, held_scale_ * kMinDampingShrink);
+    held_scale_ = std::max(std::min(min_damping_scale_, kHeldMinDampingScale),
+                           held_scale_ * kMinDampingShrink);
     damping_growth_ = kInitialDampingGrowth;
   }
   last_step_.accepted = true;

@@ -357,4 +357,39 @@ Result<Skeleton> Skeleton::create(std::string name, std::vector<JointDesc> joint
   return s;
 }
 
+bool planar_normal(const Skeleton& skeleton, Vec3& normal) {
+  // rest axes are world axes (skeleton.hpp), and turning about parallel axes keeps them parallel
+  Vec3 n(0.0);
+  std::vector<Vec3> slides;
+  for (int i = 0; i < skeleton.joint_count(); ++i) {
+    switch (skeleton.joint_type(i)) {
+      case JointType::kFixed:
+        break;
+      case JointType::kSpherical:
+      case JointType::kFree:
+        return false;
+      case JointType::kPrismatic:
+        slides.push_back(skeleton.axis(i));
+        break;
+      case JointType::kRevolute:
+        if (norm(n) == 0.0)
+          n = skeleton.axis(i);
+        else if (norm(cross(n, skeleton.axis(i))) > kMinAxisLength)
+          return false;
+        break;
+    }
+  }
+  if (norm(n) == 0.0) {
+    // slides only: they must span a plane (two that are not parallel), and all lie in it
+    for (std::size_t a = 1; a < slides.size() && norm(n) == 0.0; ++a)
+      if (norm(cross(slides[0], slides[a])) > kMinAxisLength)
+        n = cross(slides[0], slides[a]) / norm(cross(slides[0], slides[a]));
+    if (norm(n) == 0.0) return false;
+  }
+  for (const Vec3& s : slides)
+    if (std::abs(dot(n, s)) > kMinAxisLength) return false;
+  normal = n;
+  return true;
+}
+
 }  // namespace marionette

@@ -196,4 +196,10 @@ class Skeleton {
   int dof_total_ = 0;
 };
 
+// Whether the skeleton is a planar mechanism: no spherical or free joint, every revolute axis
+// parallel to one direction and every prismatic axis perpendicular to it, so that every body
+// point moves in a plane with that normal. Writes the unit normal (the first revolute axis, or the
+// prismatic axes' common normal); false without a moving joint or when the axes disagree.
+bool planar_normal(const Skeleton& skeleton, Vec3& normal);
+
 }  // namespace marionette
