@@ -99,6 +99,7 @@ marionette_add_test(session_tests LABELS session LIBS marionette_session SOURCES
   session/mouse_gestures_test.cpp
   session/pins_test.cpp
   session/posing_session_animator_test.cpp
+  session/posing_session_holds_test.cpp
   session/posing_session_skin_test.cpp
   session/posing_session_test.cpp
 )
@@ -164,7 +165,7 @@ if(TARGET marionette_app)
   # real windows under Xvfb: one at a time
   marionette_add_gl_test(window_e2e_tests LABELS app LOCK xvfb LIBS marionette_session
     marionette_media marionette_view marionette_motion SOURCES app/window_e2e_test.cpp
-    app/window_skin_e2e_test.cpp app/xvfb_driver.cpp)
+    app/window_posing_e2e_test.cpp app/window_skin_e2e_test.cpp app/xvfb_driver.cpp)
 endif()
 
 # formatting is part of the suite, so CI checks it

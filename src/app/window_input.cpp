@@ -77,6 +77,10 @@ void on_key(GLFWwindow* w, int key, int, int action, int mods) {
     session.reset_pose();
   } else if (key == GLFW_KEY_C) {
     session.clear_pins();
+  } else if (key == GLFW_KEY_F) {
+    session.plant_feet();  // the status line says why not
+  } else if (key == GLFW_KEY_T) {
+    session.toggle_pin_kind(session.pin_for_toggle());
   } else if (key == GLFW_KEY_S) {
     session.toggle_skin();  // the status line says why not, if the character has no skin
   } else if (key == GLFW_KEY_H) {

@@ -28,6 +28,9 @@ constexpr double kLineMinPixels = 1.0;
 const glm::vec4 kJointColor(0.96, 0.96, 0.94, 0.85);
 const glm::vec4 kPinPointColor(0.94, 0.27, 0.22, 1.0);
 const glm::vec4 kTargetColor(1.0, 0.83, 0.26, 1.0);
+// a held pin (constraints.hpp): blue point, pale blue ring (pulled: red point, yellow ring)
+const glm::vec4 kHeldPointColor(0.22, 0.50, 0.96, 1.0);
+const glm::vec4 kHeldTargetColor(0.62, 0.84, 1.0, 1.0);
 const glm::vec4 kPinLineColor(1.0, 0.90, 0.60, 0.85);
 const glm::vec4 kComColor(0.97, 0.97, 0.97, 1.0);
 const glm::vec4 kComLineColor(0.97, 0.97, 0.97, 0.45);
@@ -140,8 +143,10 @@ void Renderer::Impl::build_overlay(const Frame& frame) {
       if (length > kLineMinPixels + from + to)
         add_line(tested, a.pixel + along * (from / length), b.pixel - along * (to / length), da, db,
                  kPinLineColor);
-      add_marker(tested, b.pixel, db, kTargetColor, kTargetRadius + grow, kTargetRing, kDisc);
-      add_marker(tested, a.pixel, da, kPinPointColor, kPinPointRadius + grow, 0.0f, kDisc);
+      add_marker(tested, b.pixel, db, pin.held ? kHeldTargetColor : kTargetColor,
+                 kTargetRadius + grow, kTargetRing, kDisc);
+      add_marker(tested, a.pixel, da, pin.held ? kHeldPointColor : kPinPointColor,
+                 kPinPointRadius + grow, 0.0f, kDisc);
     }
   }
   // the support polygon: its edges and corners on the floor

@@ -10,8 +10,10 @@ marionette_add_layer(session
   demo_runner.cpp
   demo_script.cpp
   framing.cpp
+  grounding.cpp
   modes.cpp
   mouse_gestures.cpp
+  pin_kinds.cpp
   pins.cpp
   posing_session.cpp
   recording_control.cpp

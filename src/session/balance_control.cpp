@@ -14,9 +14,18 @@ void BalanceControl::set(BalanceMode mode, Character& character, StatusLine& lin
     line.note("balance: the centre of mass stays over (" + format_metres(c.x) + ", " +
               format_metres(c.y) + ")");
   } else if (mode == BalanceMode::kSupport) {
-    line.note(support(character).size() >= 3
-                  ? "balance: the centre of mass stays inside the feet's support polygon"
-                  : "balance: pin at least three points on the floor to make a support polygon");
+    const std::vector<Point2> hull = support(character);
+    support_ = SupportBalance{};
+    support_.floor_height = floor_height(character.skeleton());
+    support_.release_on_pull = true;
+    const Vec3 c = center_of_mass(character.skeleton(), character.pose());
+    support_.centre = hull.size() >= 3 && depth_in_polygon(hull, {c.x, c.y}) < 0.0;
+    line.note(hull.size() < 3
+                  ? "balance: pin at least three points on the floor to make a support polygon"
+              : support_.centre
+                  ? "balance: the centre of mass goes to the middle of the feet, then stays "
+                    "inside their support polygon"
+                  : "balance: the centre of mass stays inside the feet's support polygon");
   } else {
     line.note("balance off");
   }
@@ -31,11 +40,10 @@ std::vector<Point2> BalanceControl::support(const Character& character) const {
   return support_polygon(character.constraints(), floor_height(character.skeleton()));
 }
 
-std::optional<SupportBalance> BalanceControl::support_settings(const Skeleton& skeleton) const {
-  if (mode_ != BalanceMode::kSupport) return std::nullopt;
-  SupportBalance settings;
-  settings.floor_height = floor_height(skeleton);
-  return settings;
+SupportBalance* BalanceControl::support_settings(const Skeleton& skeleton) {
+  if (mode_ != BalanceMode::kSupport) return nullptr;
+  support_.floor_height = floor_height(skeleton);
+  return &support_;
 }
 
 void BalanceControl::hold_com(Character& character) const {

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <span>
 
 #include "marionette/kinematics/solvers.hpp"
 #include "marionette/motion/clip.hpp"
@@ -23,6 +24,7 @@ void Character::set_model(Model model) {
   model_ = std::make_unique<Model>(std::move(model));
   solver_ = std::make_unique<DlsSolver>(model_->skeleton);
   solver_->settings().damping = std::clamp(model_->damping, kMinDamping, kMaxDamping);
+  solver_->settings().rest_pull = rest_pull_on_ ? kRestPull : 0.0;
   pose_ = Pose(model_->skeleton);
   animation_time_ = 0.0;
   residual_ = 0.0;
@@ -72,7 +74,13 @@ void Character::update(double dt, SupportBalance* support) {
 
 void Character::step_solver(SupportBalance* support) {
   Constraints& c = solver_->constraints();
-  if (support) update_support_balance(model_->skeleton, pose_, c, *support);
+  if (support) {
+    // the pulled pins' pull on the held COM rows (the last two rows) tells when to let them go
+    const std::span<const double> pull = solver_->held_pull();
+    const bool known = c.com.enabled && c.com.held && pull.size() == std::size_t(c.rows());
+    update_support_balance(model_->skeleton, pose_, c, *support,
+                           known ? &pull[pull.size() - 2] : nullptr);
+  }
   if (!other_solver_) {
     residual_ = solver_->step(pose_);
     return;
@@ -151,6 +159,7 @@ void Character::set_joint_weight(int dof, double weight) {
 }
 
 void Character::set_rest_pull(bool on) {
+  rest_pull_on_ = on;
   solver_->settings().rest_pull = on ? kRestPull : 0.0;
 }
 

@@ -2,6 +2,8 @@
 // plane and removed by a click.
 #include "marionette/session/mouse_gestures.hpp"
 
+#include <cmath>
+
 namespace marionette {
 
 void MouseGestures::mouse_down(GestureTarget& target, MouseButton button, const Vec2& pixel,
@@ -34,19 +36,32 @@ void MouseGestures::mouse_down(GestureTarget& target, MouseButton button, const 
   gesture_ = Gesture::kOrbit;
 }
 
+void MouseGestures::drag_plane(GestureTarget& target, int pin, const Ray& grab, Vec3& point,
+                               Vec3& normal) {
+  // a planar mechanism: its plane of motion through the pin's point, unless seen edge-on
+  Vec3 axis;
+  if (target.motion_plane(axis) && std::abs(dot(grab.direction, axis)) >= kMinPlaneCosine) {
+    point = target.pin_point(pin);
+    normal = axis;
+    return;
+  }
+  point = target.pin_target(pin);
+  normal = target.camera().forward();
+}
+
 void MouseGestures::start_drag(GestureTarget& target, int pin, const Vec2& grab_pixel) {
   gesture_ = Gesture::kDragPin;
   gesture_pin_ = pin;
-  drag_plane_point_ = target.pin_target(pin);
-  drag_plane_normal_ = target.camera().forward();
+  const Ray grab_ray = pixel_ray(target.camera(), target.viewport(), grab_pixel);
+  drag_plane(target, pin, grab_ray, drag_plane_point_, drag_plane_normal_);
   // keep the target where it is relative to the grab point, so it does not jump to the cursor
   Vec3 grab;
-  if (intersect_plane(pixel_ray(target.camera(), target.viewport(), grab_pixel), drag_plane_point_,
-                      drag_plane_normal_, grab))
-    drag_offset_ = drag_plane_point_ - grab;
+  if (intersect_plane(grab_ray, drag_plane_point_, drag_plane_normal_, grab))
+    drag_offset_ = target.pin_target(pin) - grab;
   else
     drag_offset_ = Vec3(0.0);
   drag_offset_ -= dot(drag_offset_, drag_plane_normal_) * drag_plane_normal_;
+  target.drag_started(pin);
 }
 
 void MouseGestures::mouse_move(GestureTarget& target, const Vec2& pixel) {
@@ -94,6 +109,7 @@ void MouseGestures::mouse_up(GestureTarget& target, MouseButton button, const Ve
     target.checkpoint();
     target.remove_pin(gesture_pin_);
   }
+  if (gesture_ == Gesture::kDragPin) target.drag_ended(gesture_pin_);
   close_drag_edit(target);
   gesture_ = Gesture::kNone;
   update_hover(target, pixel);

@@ -8,6 +8,7 @@
 
 #include "marionette/formats/model_file.hpp"
 #include "marionette/session/framing.hpp"
+#include "marionette/session/grounding.hpp"
 #include "marionette/session/pins.hpp"
 
 namespace marionette {
@@ -29,9 +30,23 @@ class PosingSession::GestureBridge final : public GestureTarget {
   Vec3 pin_target(int pin) const override {
     return s_.pins()[static_cast<std::size_t>(pin)].target;
   }
-  void add_pin(const Pin& pin) override { s_.add_pin(pin); }
+  void add_pin(const Pin& pin) override {
+    Pin held = pin;  // a pin made by a click is held (pulled while its drag lasts)
+    held.held = true;
+    s_.add_pin(held);
+  }
   void move_pin_target(int pin, const Vec3& target) override { s_.set_pin_target(pin, target); }
   void remove_pin(int pin) override { s_.remove_pin(pin); }
+  Vec3 pin_point(int pin) const override { return s_.reached(pin); }
+  void drag_started(int pin) override {
+    s_.pin_kinds_.drag_started(s_.character_.constraints().pins, pin);
+  }
+  void drag_ended(int pin) override {
+    // a click (or a drag released on its point) is held at once
+    s_.pin_kinds_.drag_ended(s_.character_.constraints().pins, pin);
+    s_.pin_kinds_.update(s_.character_.constraints().pins, s_.pose());
+  }
+  bool motion_plane(Vec3& normal) const override { return planar_normal(s_.skeleton(), normal); }
   void begin_edit() override { s_.begin_edit(); }
   void checkpoint() override { s_.checkpoint(); }
   void end_edit() override { s_.end_edit(); }
@@ -55,7 +70,9 @@ void PosingSession::set_model(Model model) {
   if (character_.has_model()) flush_autosave();
   walk_.drop();
   character_.set_model(std::move(model));
+  standing_ = is_standing(skeleton());
   gestures_.reset();
+  pin_kinds_.cleared();
   status_.clear();
   // the new character's clip, files, balance and recording
   animator_.reset(skeleton());
@@ -68,6 +85,7 @@ void PosingSession::set_model(Model model) {
   if (clip_files_.autosaving()) check_recovery();
   character_.pose_for_mode();
   frame_model();
+  plant_feet_if_standing();
   // the new character's skin, if the skin is shown
   if (skin_visible()) (void)set_skin_visible(true);
 }
@@ -109,9 +127,10 @@ void PosingSession::set_mode(PoseMode mode) {
     Result<void> stopped = toggle_walking();
     (void)stopped;  // stopping cannot fail
   }
-  gestures_.cancel();
+  cancel_gesture();
   gestures_.clear_hover();
   character_.set_mode(mode);
+  plant_feet_if_standing();
   character_.refresh_residual();
 }
 
@@ -130,27 +149,99 @@ void PosingSession::clear_pins() {
   if (!pins().empty()) checkpoint();
   character_.constraints().pins.clear();
   gestures_.pins_cleared();
+  pin_kinds_.cleared();
   character_.clear_residual();
 }
 
 // --- pins
 
-void PosingSession::add_pin(const Pin& pin) {
+bool PosingSession::add_pin(const Pin& pin) {
+  Constraints one;
+  one.pins.push_back(pin);
+  if (const std::string why = constraint_problem(skeleton(), one); !why.empty()) {
+    status_.fail("pin refused: " + why.substr(why.find(':') + 2));
+    return false;
+  }
   character_.constraints().pins.push_back(pin);
   character_.refresh_residual();
+  return true;
 }
 
 bool PosingSession::remove_pin(int index) {
   if (!erase_pin(character_.constraints().pins, index)) return false;
   gestures_.pin_removed(index);
+  pin_kinds_.pin_removed(index);
   character_.refresh_residual();
   return true;
 }
 
 bool PosingSession::set_pin_target(int index, const Vec3& target) {
+  if (!is_finite(target)) return false;
   if (!move_pin_target(character_.constraints().pins, index, target)) return false;
   character_.refresh_residual();
   return true;
+}
+
+// --- held and pulled pins, the feet
+
+bool PosingSession::toggle_pin_kind(int index) {
+  if (index < 0 || index >= static_cast<int>(pins().size()) || walking()) return false;
+  checkpoint();
+  pin_kinds_.toggle(character_.constraints().pins, index);
+  const bool held = pins()[static_cast<std::size_t>(index)].held;
+  status_.note(std::string("pin ") + std::to_string(index + 1) +
+               (held ? ": held (stays put)" : ": pulled (gives way to the held pins)"));
+  return true;
+}
+
+int PosingSession::pin_for_toggle() const {
+  if (hovered_pin() >= 0) return hovered_pin();
+  if (dragged_pin() >= 0) return dragged_pin();
+  return static_cast<int>(pins().size()) - 1;
+}
+
+bool PosingSession::plant_feet() {
+  if (walking()) return false;
+  if (!standing_) {
+    status_.fail(skeleton().name() + " does not stand (it needs a free root and legs)");
+    return false;
+  }
+  cancel_gesture();
+  checkpoint();
+  if (mode() == PoseMode::kForward) {
+    character_.set_mode(PoseMode::kInverse);
+    gestures_.clear_hover();
+  }
+  // one set of feet pins: the feet's old ones go
+  std::vector<Pin>& all = character_.constraints().pins;
+  std::erase_if(all, [&](const Pin& pin) { return on_a_foot(skeleton(), pin); });
+  pin_kinds_.cleared();
+  gestures_.pins_cleared();
+  const std::vector<Pin> feet = foot_pins(skeleton(), pose());
+  all.insert(all.end(), feet.begin(), feet.end());
+  character_.refresh_residual();
+  status_.note("feet planted: " + std::to_string(feet.size()) + " held pins (C clears them)");
+  return true;
+}
+
+PinMiss PosingSession::pin_miss(int index) const {
+  if (mode() != PoseMode::kInverse) return PinMiss::kNone;
+  return diagnose_pin(skeleton(), pose(), character_.constraints(), joint_weights(), index,
+                      kPinShownError);
+}
+
+void PosingSession::plant_feet_if_standing() {
+  if (mode() != PoseMode::kInverse || !standing_ || !pins().empty() || walking()) return;
+  std::vector<Pin>& all = character_.constraints().pins;
+  const std::vector<Pin> feet = foot_pins(skeleton(), pose());
+  all.insert(all.end(), feet.begin(), feet.end());
+  character_.refresh_residual();
+}
+
+void PosingSession::cancel_gesture() {
+  if (gestures_.dragged_pin() >= 0)
+    pin_kinds_.drag_ended(character_.constraints().pins, gestures_.dragged_pin());
+  gestures_.cancel();
 }
 
 Vec3 PosingSession::reached(int pin) const {
@@ -211,8 +302,9 @@ void PosingSession::update(double dt_seconds) {
     return;
   }
   // the animation, or IK steps toward the pins (keeping the COM over the support polygon)
-  std::optional<SupportBalance> support = balance_.support_settings(skeleton());
-  character_.update(dt, support ? &*support : nullptr);
+  character_.update(dt, balance_.support_settings(skeleton()));
+  // a released pin that has settled on its target is held again
+  if (mode() == PoseMode::kInverse) pin_kinds_.update(character_.constraints().pins, pose());
 }
 
 // --- keyframes, playback, undo
@@ -235,7 +327,7 @@ void PosingSession::toggle_playback() {
     return;
   }
   if (!animator_.play(walking(), status_)) return;
-  gestures_.cancel();
+  cancel_gesture();
   pose_from_clip();
 }
 
@@ -262,7 +354,8 @@ bool PosingSession::redo() {
 }
 
 void PosingSession::restored() {
-  // restored pins are shown and pull only in inverse mode
+  // restored pins are shown and pull only in inverse mode (they keep their kinds)
+  pin_kinds_.cleared();
   if (mode() == PoseMode::kForward && !pins().empty()) set_mode(PoseMode::kInverse);
   gestures_.forget_hovered_pin();
   character_.refresh_residual();
@@ -287,7 +380,7 @@ Result<void> PosingSession::toggle_walking() {
     return {};
   }
   animator_.pause();
-  gestures_.cancel();
+  cancel_gesture();
   Result<Constraints> user = walk_.start(character_);
   if (!user) {
     status_.fail("walking is not available for " + skeleton().name() + ": " + user.error());

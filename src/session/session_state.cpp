@@ -33,6 +33,8 @@ void write_session_state(JsonWriter& json, const PosingSession& session) {
     write_vec(json, pin.target);
     json.key("reached");
     write_vec(json, session.reached(i));
+    json.key("held").value(pin.held);
+    json.key("miss").value(pin_miss_text(session.pin_miss(i)));
     json.end_object();
   }
   json.end_array();
@@ -71,6 +73,7 @@ void write_session_state(JsonWriter& json, const PosingSession& session) {
   json.key("walking").value(session.walking());
   json.key("solver").value(session.solver_name());
   json.key("rest_pull").value(session.rest_pull());
+  json.key("standing").value(session.standing());
   json.key("recording").value(session.recording());
   json.key("recorded_frames").value(session.recorded_frames());
   json.key("status").value(session.status());

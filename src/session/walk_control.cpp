@@ -9,10 +9,11 @@
 
 namespace marionette {
 
-// The walking controller and the pose it drives.
+// The walking controller, the pose it drives and the user's pins from before it.
 struct WalkControl::WalkRun {
   Pose pose;
   std::optional<WalkController> controller;
+  std::vector<Pin> user_pins;
 };
 
 WalkControl::WalkControl() = default;
@@ -25,21 +26,30 @@ Result<Constraints> WalkControl::start(Character& character) {
   run->pose = Pose(character.skeleton());
   // the controller replaces the constraints: keep the user's until it is made
   const Constraints before = character.constraints();
-  Result<WalkController> made =
-      WalkController::create(character.skeleton(), character.solver(), run->pose);
+  // the user's held pins ride along (the controller keeps those it does not drive)
+  std::vector<Pin> held;
+  for (const Pin& pin : before.pins)
+    if (pin.held) held.push_back(pin);
+  Result<WalkController> made = WalkController::create(character.skeleton(), character.solver(),
+                                                       run->pose, WalkSettings{}, held);
   if (!made) {
     character.constraints() = before;
     return make_error(made.error());
   }
   run->controller.emplace(std::move(made).value());
+  run->user_pins = before.pins;
   run_ = std::move(run);
   return before;
 }
 
 double WalkControl::stop(Character& character) {
   const double covered = distance();
+  std::vector<Pin> pins = run_ ? std::move(run_->user_pins) : std::vector<Pin>{};
   run_.reset();
+  // the user's pins back, holding the pose the walk ended in
   character.constraints() = Constraints{};
+  for (Pin& pin : pins) pin.target = point_world(character.pose(), pin.link, pin.p_body);
+  character.constraints().pins = std::move(pins);
   return covered;
 }
 

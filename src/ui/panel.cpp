@@ -42,6 +42,32 @@ constexpr float kWeightListHeight = 140.0f;  // pixels before the joint weights 
 constexpr float kWeightSliderWidth = 110.0f;
 constexpr float kTimeFieldWidth = 56.0f;  // pixels, the key step's and key time's fields
 
+// The pins: how many, how many held; the largest error above PosingSession::kPinShownError and
+// why (pin_diagnosis.hpp); the feet's button for a standing character.
+void pins_line(PosingSession& session) {
+  const std::vector<Pin>& pins = session.pins();
+  int held = 0;
+  for (const Pin& pin : pins) held += pin.held ? 1 : 0;
+  ImGui::TextUnformatted("Pins");
+  ImGui::SameLine(kLabelColumn);
+  ImGui::Text("%d (%d held)", static_cast<int>(pins.size()), held);
+  if (session.standing() && !session.walking()) {
+    ImGui::SameLine();
+    if (ImGui::SmallButton("Plant feet (F)")) session.plant_feet();
+  }
+  // the pin furthest from its target, if it misses by more than the shown error, and why
+  int worst = -1;
+  double worst_error = PosingSession::kPinShownError;
+  for (int i = 0; i < static_cast<int>(pins.size()); ++i) {
+    const double e = norm(session.reached(i) - pins[static_cast<std::size_t>(i)].target);
+    if (e > worst_error) worst_error = e, worst = i;
+  }
+  if (worst < 0 || session.mode() != PoseMode::kInverse) return;
+  const char* why = pin_miss_text(session.pin_miss(worst));
+  ImGui::TextColored(kErrorColor, "  pin %d off by %.1f mm%s%s", worst + 1,
+                     static_cast<float>(worst_error) * kMetresToMillimetres, *why ? ": " : "", why);
+}
+
 // The timeline: keys as diamonds, the playhead as a line. A press on a key selects it and a drag
 // moves it (one undoable edit); a press elsewhere scrubs.
 void timeline(PosingSession& session) {
@@ -248,6 +274,7 @@ void solver_section(PosingSession& session) {
 
 const char* const kKeyHelp =
     "1-9 model  Space FK/IK  R reset  C clear pins\n"
+    "F plant feet  T pin held/pulled (blue/red)\n"
     "K key  P play  Ctrl+S/O save/load  V record\n"
     "Ctrl+Z undo  Ctrl+Shift+Z redo  B balance\n"
     "G walk  arrows steer  S skin  H help  Esc quit";
@@ -278,13 +305,7 @@ PanelRect build_panel(PosingSession& session, const PanelStats& stats) {
   ImGui::SameLine(kLabelColumn);
   ImGui::TextColored(inverse ? kInverseColor : kForwardColor, "%s",
                      inverse ? "IK  drag the body to pose" : "FK  animation");
-  ImGui::TextUnformatted("Pins");
-  ImGui::SameLine(kLabelColumn);
-  if (session.pins().empty())
-    ImGui::TextUnformatted("0");
-  else
-    ImGui::Text("%d   error %.2f mm", static_cast<int>(session.pins().size()),
-                static_cast<float>(session.residual()) * kMetresToMillimetres);
+  pins_line(session);
 
   // settings
   ImGui::PushItemWidth(kSliderWidth);

@@ -101,24 +101,22 @@ TEST_F(WindowEndToEnd, NumberKeySpaceClickAndDragPosesTheChain) {
   EXPECT_LT(glm::length(test::json_vec3(pin["body_point"]) - grabbed.p_body), 1e-9)
       << "the pin is not at the point under the press";
 
-  // the target moved in the view plane through the grabbed point, and sits under the release
+  // the chain is planar: the target moved in its plane of motion (y constant) through the
+  // grabbed point, and sits under the release
   const Vec3 target = test::json_vec3(pin["target"]);
   const Vec3 start = grabbed.p_world;
-  EXPECT_NEAR(dot(target - start, camera.forward()), 0.0, 1e-9);
+  EXPECT_NEAR(target.y, start.y, 1e-9);
   const Ray ray = pixel_ray(camera, kWindow, release);
   const Vec3 v = target - ray.origin;
   EXPECT_LT(glm::length(v - dot(v, ray.direction) * ray.direction), 1e-9);
-  // by the expected amount: the drag's pixels times the size of a pixel at the point's depth
-  const double depth = dot(start - camera.eye(), camera.forward());
-  const double metres_per_pixel = 2.0 * depth * std::tan(0.5 * camera.fov_y) / kWindow.height;
-  EXPECT_NEAR(glm::length(target - start), glm::length(release - press) * metres_per_pixel, 1e-9);
-  EXPECT_NEAR(dot(target - start, camera.right()), -120 * metres_per_pixel, 1e-9);
+  EXPECT_GT(glm::length(target - start), 0.2);
 
-  // and the chain's tip followed it: in the chain's plane (it cannot leave it), and on screen
+  // and the chain's tip followed it to within 1 mm (a reachable target), on screen under the
+  // release; released, the pin is held again
   const Vec3 reached = test::json_vec3(pin["reached"]);
-  EXPECT_NEAR(reached.x, target.x, 5e-3);
-  EXPECT_NEAR(reached.z, target.z, 5e-3);
+  EXPECT_LE(glm::length(reached - target), 1e-3);
   EXPECT_LT(glm::length(world_to_pixel(camera, kWindow, reached).pixel - release), 3.0);
+  EXPECT_TRUE(pin["held"].boolean);
   const std::vector<double> q = st["q"].numbers();
   ASSERT_EQ(q.size(), 10u);
   EXPECT_GT(std::abs(q[0]) + std::abs(q[1]) + std::abs(q[2]), 0.05);

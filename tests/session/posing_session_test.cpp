@@ -92,7 +92,7 @@ TEST(PosingSession, ClickOnTheBodyAddsAPinAtThePickedPoint) {
   for (std::size_t k = 0; k < q.size(); ++k) EXPECT_NEAR(f.session.pose().q[k], q[k], 1e-12);
 }
 
-TEST(PosingSession, DragMovesTheTargetInTheViewPlaneAndIkFollows) {
+TEST(PosingSession, DragMovesAPlanarChainsTargetInItsPlaneOfMotionAndIkFollows) {
   ChainFixture f;
   const Vec2 to = f.tip_pixel + Vec2(90, 40);
   f.session.mouse_down(MouseButton::kLeft, f.tip_pixel, false);
@@ -105,22 +105,42 @@ TEST(PosingSession, DragMovesTheTargetInTheViewPlaneAndIkFollows) {
   ASSERT_EQ(f.session.pins().size(), 1u);  // released: the pin stays
   const OrbitCamera& c = f.session.camera();
   const Vec3 target = f.session.pins()[0].target;
-  // in the plane through the start perpendicular to the view, under the cursor
+  // in the chain's plane of motion through the start (every axis is -y), under the cursor
+  EXPECT_NEAR(target.y, start.y, 1e-12);
+  EXPECT_LT(distance_to_ray(pixel_ray(c, kViewport, to), target), 1e-9);
+  EXPECT_GT(norm(target - start), 0.1);
+  // the chain follows within a few frames, to within 1 mm: the target is where it can go
+  for (int i = 0; i < 60; ++i) f.session.update(1.0 / 60);
+  EXPECT_LE(norm(f.session.reached(0) - target), 1e-3);
+  EXPECT_LE(f.session.residual(), 1e-3);
+}
+
+TEST(PosingSession, DragMovesTheTargetInTheViewPlaneOfANonPlanarCharacter) {
+  // the Panda-like arm (axes in every direction): the plane through the target facing the camera
+  PosingSession s(test::load_bundled("panda_like.urdf"), kViewport);
+  s.set_mode(PoseMode::kInverse);
+  const Skeleton& k = s.skeleton();
+  Vec2 press(0.0);
+  PickHit hit;
+  for (int link = k.link_count() - 1; link > 0 && !hit.hit(); --link) {
+    press = world_to_pixel(s.camera(), kViewport, s.pose().world_from_body[link].translation).pixel;
+    hit = pick_pixel(k, s.pose(), s.camera(), kViewport, press);
+  }
+  ASSERT_TRUE(hit.hit());
+  const Vec2 to = press + Vec2(40, -30);
+  s.mouse_down(MouseButton::kLeft, press, false);
+  const Vec3 start = s.pins()[0].target;
+  s.mouse_move(to);
+  s.mouse_up(MouseButton::kLeft, to);
+  const OrbitCamera& c = s.camera();
+  const Vec3 target = s.pins()[0].target;
   EXPECT_NEAR(dot(target - start, c.forward()), 0.0, 1e-12);
   EXPECT_LT(distance_to_ray(pixel_ray(c, kViewport, to), target), 1e-9);
-  // by the expected amount: 90 px right and 40 px down at the start's depth
+  // by the expected amount: 40 px right and 30 px up at the start's depth
   const double depth = dot(start - c.eye(), c.forward());
-  const double s = world_per_pixel(c, kViewport, depth);
-  EXPECT_NEAR(dot(target - start, c.right()), 90 * s, 1e-9);
-  EXPECT_NEAR(dot(target - start, c.up()), -40 * s, 1e-9);
-  // the chain follows within a few frames (the planar chain cannot leave its plane, so compare
-  // in the x-z plane, where the target's motion lies up to the camera's small pitch)
-  for (int i = 0; i < 60; ++i) f.session.update(1.0 / 60);
-  const Vec3 reached = f.session.reached(0);
-  EXPECT_NEAR(reached.x, target.x, 1e-3);
-  EXPECT_NEAR(reached.z, target.z, 1e-3);
-  // what remains is the part the chain cannot reach: the target's motion out of the x-z plane
-  EXPECT_NEAR(f.session.residual(), std::abs(target.y - start.y), 1e-3);
+  const double px = world_per_pixel(c, kViewport, depth);
+  EXPECT_NEAR(dot(target - start, c.right()), 40 * px, 1e-9);
+  EXPECT_NEAR(dot(target - start, c.up()), 30 * px, 1e-9);
 }
 
 TEST(PosingSession, ClickOnAPinRemovesItAndDraggingItMovesIt) {

@@ -36,7 +36,7 @@ class Character {
   static constexpr double kMaxDamping = 1.0;
   static constexpr double kMinJointWeight = 0.05;
   static constexpr double kMaxJointWeight = 20.0;
-  static constexpr double kRestPull = 0.05;  // the rest pull's gain when on (dls.hpp)
+  static constexpr double kRestPull = 0.05;  // the rest pull's gain when on (dls.hpp), the default
 
   Character();
   ~Character();
@@ -126,6 +126,7 @@ class Character {
   int ik_steps_ = kDefaultIkSteps;
   double residual_ = 0.0;
   bool skin_visible_ = false;
+  bool rest_pull_on_ = true;  // on by default: redundant DOF drift back to rest (dls.hpp)
   std::unique_ptr<SkinMesh> skin_;
 };
 

@@ -3,8 +3,10 @@
 // Mouse, in both modes: right-drag (or left-drag on empty space) orbits, middle-drag or any drag
 // with Shift pans, the wheel zooms. While pins can be edited (inverse mode, not walking or
 // playing) a left press on the body adds a pin at the picked point (its target starts at the
-// point) and drags its target in the plane through the target perpendicular to the view
-// direction; releasing leaves the pin. A press on a pin's marker (its target or its body point)
+// point) and drags its target in a plane (drag_plane): for a planar mechanism its plane of
+// motion through the pin's point, so the target stays where the mechanism can reach; for any
+// other character the plane through the target perpendicular to the view direction. Releasing
+// leaves the pin. A press on a pin's marker (its target or its body point)
 // drags that pin's target, and a click on it (left or right, released within kClickSlop pixels)
 // removes it. A new pin and its drag, or a pin's drag, is one edit (begin_edit ... end_edit).
 // Otherwise clicks only move the view. It owns the gesture under way, its drag plane and what
@@ -40,6 +42,14 @@ class GestureTarget {
   virtual void add_pin(const Pin& pin) = 0;
   virtual void move_pin_target(int pin, const Vec3& target) = 0;
   virtual void remove_pin(int pin) = 0;
+  // Where the pin's body point is now (its target by default).
+  virtual Vec3 pin_point(int pin) const { return pin_target(pin); }
+  // A pin's drag starts and ends (the dragged pin is pulled meanwhile: pin_kinds.hpp).
+  virtual void drag_started(int /*pin*/) {}
+  virtual void drag_ended(int /*pin*/) {}
+  // For a planar mechanism, the normal of its plane of motion (every joint axis); false if the
+  // character is not one.
+  virtual bool motion_plane(Vec3& /*normal*/) const { return false; }
   // The undo history: group edits, and record the state before a change.
   virtual void begin_edit() = 0;
   virtual void checkpoint() = 0;
@@ -52,6 +62,10 @@ class MouseGestures {
   static constexpr double kClickSlop = 4.0;
   // Pixels from a pin's marker centre within which the cursor grabs that pin.
   static constexpr double kPinGrabRadius = 9.0;
+  // A planar mechanism is dragged in its plane of motion unless the view ray meets that plane
+  // more obliquely than this (|cos| between the ray and the plane's normal below it): then in the
+  // plane facing the camera.
+  static constexpr double kMinPlaneCosine = 0.1;
   // Zoom limits as multiples of the character's size, so every model stays reachable.
   static constexpr double kMinZoomDistance = 0.05;  // x characteristic length
   static constexpr double kMaxZoomDistance = 40.0;  // x characteristic length
@@ -83,6 +97,9 @@ class MouseGestures {
   enum class Gesture { kNone, kPendingPinClick, kDragPin, kOrbit, kPan };
 
   void start_drag(GestureTarget& target, int pin, const Vec2& grab_pixel);
+  // The plane a pin is dragged in (see the header comment), through `point` with `normal`.
+  static void drag_plane(GestureTarget& target, int pin, const Ray& grab, Vec3& point,
+                         Vec3& normal);
   void open_drag_edit(GestureTarget& target);
   void close_drag_edit(GestureTarget& target);
   void update_hover(const GestureTarget& target, const Vec2& pixel);

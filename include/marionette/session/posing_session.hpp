@@ -39,6 +39,7 @@
 #include "marionette/formats/model_list.hpp"
 #include "marionette/kinematics/balance.hpp"
 #include "marionette/kinematics/dls.hpp"
+#include "marionette/kinematics/pin_diagnosis.hpp"
 #include "marionette/motion/clip.hpp"
 #include "marionette/numerics/result.hpp"
 #include "marionette/session/animator.hpp"
@@ -47,6 +48,7 @@
 #include "marionette/session/clip_files.hpp"
 #include "marionette/session/modes.hpp"
 #include "marionette/session/mouse_gestures.hpp"
+#include "marionette/session/pin_kinds.hpp"
 #include "marionette/session/recording_control.hpp"
 #include "marionette/session/session_state.hpp"
 #include "marionette/session/status_line.hpp"
@@ -125,13 +127,35 @@ class PosingSession {
   // The forward-kinematics clock, seconds; setting it in forward mode poses the model.
   double animation_time() const { return character_.animation_time(); }
   void set_animation_time(double seconds) { character_.set_animation_time(seconds); }
-  void add_pin(const Pin& pin);
+  // Adds the pin as it is (held or pulled); refuses one on no link or with a non-finite point or
+  // target (false, status() says why).
+  bool add_pin(const Pin& pin);
   bool remove_pin(int index);
-  // Moves pin `index`'s target (as a drag would); false if there is no such pin.
+  // Moves pin `index`'s target (as a drag would); false if there is no such pin or the target is
+  // not finite.
   bool set_pin_target(int index, const Vec3& target);
   const std::vector<Pin>& pins() const { return character_.constraints().pins; }
   // The world point where pin i's body point is now.
   Vec3 reached(int pin) const;
+
+  // --- held and pulled pins, the feet (pin_kinds.hpp, grounding.hpp)
+  // A pin made by a click is held; the one being dragged is pulled, and held again once its point
+  // has settled within PinKinds::kSettled of its target. Standing characters (the humanoid, the
+  // bug) enter inverse mode with their feet planted: held pins where they stand.
+  static constexpr double kPinShownError = 1e-3;  // metres: pin errors the panel shows
+  // T: pin `index` held <-> pulled (an undoable edit); false if there is no such pin.
+  bool toggle_pin_kind(int index);
+  // The pin T acts on: the one under the cursor, else the one being dragged, else the newest;
+  // -1 if there is none.
+  int pin_for_toggle() const;
+  // Whether the character stands (a free root and legs), so that F plants its feet.
+  bool standing() const { return standing_; }
+  // F: held pins on the feet where they are now, replacing the pins the feet had (an undoable
+  // edit; enters inverse mode). False for a character that does not stand (status() says so).
+  bool plant_feet();
+  // Why pin `index` misses its target by more than kPinShownError (pin_diagnosis.hpp); kNone
+  // within it, in forward mode, or for no such pin.
+  PinMiss pin_miss(int index) const;
 
   // --- the view
   OrbitCamera& camera() { return camera_; }
@@ -337,9 +361,15 @@ class PosingSession {
   // The clip posed the character: the pins (and a fixed COM) hold that pose.
   void pose_from_clip();
   void hold_pose_with_pins();
+  // Ends the gesture under way (a drag's pin settles as on release).
+  void cancel_gesture();
+  // Entering inverse mode (or a new character in it) with no pins: a standing one's feet planted.
+  void plant_feet_if_standing();
 
   Character character_;
   MouseGestures gestures_;
+  PinKinds pin_kinds_;
+  bool standing_ = false;
   Animator animator_;
   ClipFiles clip_files_;
   BalanceControl balance_;

@@ -2,8 +2,10 @@
 //
 // It owns the walking controller (walk.hpp) and the pose it drives, both on the heap so they stay
 // put when the session moves (the controller keeps references to them and to the character's
-// DLS solver). While it walks, the controller's pins are the character's constraints and each
-// update() steps the solver and hands the character the pose.
+// DLS solver). While it walks, the controller's pins (and the user's held pins on the hands and
+// head, which ride along) are the character's constraints and each update() steps the solver and
+// hands the character the pose. Stopping gives the user's pins back, holding the pose the walk
+// ended in.
 #pragma once
 
 #include <memory>
@@ -31,10 +33,12 @@ class WalkControl {
 
   bool walking() const { return run_ != nullptr; }
   // Starts the controller from the rest pose: its pins replace the character's constraints,
-  // which it returns (the user's, for undo). On failure (a character it cannot walk) the
-  // constraints stay and the error says why. The character's pose is walk_pose() from here on.
+  // which it returns (the user's, for undo); the user's held pins it does not drive (hands, head)
+  // ride along. On failure (a character it cannot walk) the constraints stay and the error says
+  // why. The character's pose is walk_pose() from here on.
   Result<Constraints> start(Character& character);
-  // Stops: the controller and its constraints removed, the pose kept; returns the metres covered.
+  // Stops: the controller and its constraints removed, the user's pins back (with their kinds,
+  // their targets where their points now are), the pose kept; returns the metres covered.
   double stop(Character& character);
   // Forgets the controller without touching the character (the character is being replaced).
   void drop();
