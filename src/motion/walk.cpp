@@ -24,6 +24,7 @@ constexpr double kBodyWeight = 0.5;
 // The COM rows while walking: pulled, as heavy as a stance foot (WalkSettings::stance_weight), so
 // the body gives way to both.
 constexpr double kBalanceRowWeight = 30.0;
+
 // Walking starts from standing: the speed ramps up over this many gait cycles.
 constexpr double kStartCycles = 1.0;
 
@@ -157,6 +158,11 @@ WalkController::WalkController(const Skeleton& skeleton, DlsSolver& solver, Pose
   balance_.weight = kBalanceRowWeight;
   balance_.hysteresis = 0.0;
   if (solver_.settings().rest_pull <= 0.0) solver_.settings().rest_pull = kWalkRestPull;
+  // the posing weights keep a body on the ground (the bundled humanoid's root is 1000 times a
+  // hand's); a walker's root must travel: their cube roots (10, the trunk 3-4, the legs 2)
+  std::vector<double> weights = solver_.weights();
+  for (double& w : weights) w = std::cbrt(w);
+  solver_.set_weights(weights);
 }
 
 Mat3 WalkController::heading_rotation() const {

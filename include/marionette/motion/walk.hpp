@@ -62,7 +62,8 @@ struct WalkSettings {
 class WalkController {
  public:
   // Needs a free root joint (the body must be able to travel) and at least two legs; the pose
-  // should be standing (the rest pose). Replaces the solver's constraints; of `keep`, the pins on
+  // should be standing (the rest pose). Replaces the solver's constraints and takes the cube
+  // roots of its joint weights (the caller restores them after the walk); of `keep`, the pins on
   // links that neither a leg nor the root is (hands, head) stay, riding along with the body.
   static Result<WalkController> create(const Skeleton& skeleton, DlsSolver& solver, Pose& pose,
                                        WalkSettings settings = {},
