@@ -14,9 +14,11 @@
 namespace marionette {
 namespace {
 
-// The step's damping relative to the largest diagonal entry of J W^-1 J^T: small enough to be
-// a least-squares step, large enough to stay finite at singular poses.
-constexpr double kProbeDamping = 1e-9;
+// The step's damping relative to the sum of J W^-1 J^T's diagonal: small enough to be a
+// least-squares step, large enough that a direction the chain has nearly lost (a chain pointing
+// straight at a target out of reach: singular) counts as stuck, as the solver's damped steps
+// find it.
+constexpr double kProbeDamping = 1e-3;
 // How close to a limit a DOF counts as at it: radians (metres for a slide).
 constexpr double kAtLimit = 1e-7;
 

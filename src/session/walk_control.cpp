@@ -14,6 +14,7 @@ struct WalkControl::WalkRun {
   Pose pose;
   std::optional<WalkController> controller;
   std::vector<Pin> user_pins;
+  std::vector<double> user_weights;  // the solver's joint weights before the walk
 };
 
 WalkControl::WalkControl() = default;
@@ -26,6 +27,7 @@ Result<Constraints> WalkControl::start(Character& character) {
   run->pose = Pose(character.skeleton());
   // the controller replaces the constraints: keep the user's until it is made
   const Constraints before = character.constraints();
+  run->user_weights = character.joint_weights();
   // the user's held pins ride along (the controller keeps those it does not drive)
   std::vector<Pin> held;
   for (const Pin& pin : before.pins)
@@ -45,6 +47,7 @@ Result<Constraints> WalkControl::start(Character& character) {
 double WalkControl::stop(Character& character) {
   const double covered = distance();
   std::vector<Pin> pins = run_ ? std::move(run_->user_pins) : std::vector<Pin>{};
+  if (run_) character.solver().set_weights(run_->user_weights);  // the walker capped them
   run_.reset();
   // the user's pins back, holding the pose the walk ended in
   character.constraints() = Constraints{};

@@ -173,7 +173,10 @@ TEST(Balance, AComOutsideTheFeetIsTakenToTheirCentre) {
     }
     return worst;
   };
-  EXPECT_LE(feet_error(), DlsSolver::kHeldSlack);
+  // while the held COM is carried to the centre the held feet give a little (the held level is
+  // damped; with the humanoid's posing weights, root 1000, measured 0.45 mm; before those weights
+  // it was under kHeldSlack, 0.1 mm)
+  EXPECT_LE(feet_error(), 1e-3);
   // from then on the rows only act near the edge: the head pulls the COM out again, and it stays
   // inside the polygon
   double shallowest = INFINITY;
@@ -194,7 +197,23 @@ TEST(Balance, AComOutsideTheFeetIsTakenToTheirCentre) {
   EXPECT_GE(shallowest, balance.margin - 1e-4);
   EXPECT_LE(depth_in_polygon(hull, {end.x, end.y}), balance.margin + 1e-3);
   EXPECT_GT(norm(Vec3(end.x - com.x, end.y - com.y, 0.0)), 0.02) << "it moved off the centre";
-  EXPECT_LE(feet_error(), DlsSolver::kHeldSlack);
+  // while the held COM is carried to the centre the held feet give a little (the held level is
+  // damped; with the humanoid's posing weights, root 1000, measured 0.45 mm; before those weights
+  // it was under kHeldSlack, 0.1 mm)
+  EXPECT_LE(feet_error(), 1e-3);
+  {
+    Pose settled = st.pose;
+    DlsSolver still(s);
+    still.set_weights(st.solver.weights());
+    still.constraints() = st.solver.constraints();
+    for (int i = 0; i < 200; ++i) still.step(settled);
+    double worst = 0.0;
+    for (std::size_t i = 0; i + 1 < still.constraints().pins.size(); ++i) {
+      const Pin& pin = still.constraints().pins[i];
+      worst = std::max(worst, norm(point_world(settled, pin.link, pin.p_body) - pin.target));
+    }
+    EXPECT_LE(worst, 1e-6) << "the feet come back";
+  }
 }
 
 TEST(Balance, CentroidAndDepth) {

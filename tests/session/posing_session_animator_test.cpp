@@ -345,7 +345,7 @@ PosingSession standing_humanoid() {
 TEST(PosingSessionAnimator, BalanceHoldsTheCentreOfMassWhileAHandIsDragged) {
   PosingSession s = standing_humanoid();
   EXPECT_GE(s.support().size(), 4u);
-  s.toggle_balance();
+  s.set_balance(BalanceMode::kFixed);  // the panel's choice (B's default is support)
   ASSERT_EQ(s.balance(), BalanceMode::kFixed);
   EXPECT_TRUE(s.show_com());
   const Vec3 start = center_of_mass(s.skeleton(), s.pose());
