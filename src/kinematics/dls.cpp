@@ -126,18 +126,22 @@ double DlsSolver::errors(const Pose& pose, bool one_pin) {
   return e2 == e2 ? std::sqrt(e2) : INFINITY;  // as constraint_errors: NaN counts as +infinity
 }
 
-bool DlsSolver::solve_all(double damping, const double* gram) {
-  DlsProblem p;
-  p.jacobian = jacobian_.data();
+void DlsSolver::level_settings(DlsProblem& p, double damping) const {
   p.m = ws_rows_;
-  p.n = ws_dof_;
-  p.w = weights_.data();
-  p.inv_w = inv_weights_.data();
-  p.unit = unit_weights_;
   p.dp = dp_.data();
   p.held = held_rows_ > 0 ? held_.data() : nullptr;
   p.held_damping = settings_.damping * held_scale_;
   p.pulled_damping = damping;
+}
+
+bool DlsSolver::solve_all(double damping, const double* gram) {
+  DlsProblem p;
+  level_settings(p, damping);
+  p.jacobian = jacobian_.data();
+  p.n = ws_dof_;
+  p.w = weights_.data();
+  p.inv_w = inv_weights_.data();
+  p.unit = unit_weights_;
   p.pull = settings_.rest_pull > 0.0 ? pull_.data() : nullptr;
   p.gram = gram;
   return system_->solve(p, dtheta_.data(), jd_.data());
@@ -159,16 +163,12 @@ bool DlsSolver::solve_free(std::span<const int> free, double damping) {
     unit = unit && weights_[k] == 1.0;
   }
   DlsProblem p;
+  level_settings(p, damping);
   p.jacobian = compact_.data();
-  p.m = m;
   p.n = nf;
   p.w = compact_w_.data();
   p.inv_w = compact_inv_w_.data();
   p.unit = unit;
-  p.dp = dp_.data();
-  p.held = held_rows_ > 0 ? held_.data() : nullptr;
-  p.held_damping = settings_.damping * held_scale_;
-  p.pulled_damping = damping;
   p.pull = settings_.rest_pull > 0.0 ? compact_pull_.data() : nullptr;
   if (!system_->solve(p, compact_dtheta_.data(), compact_jd_.data())) return false;
   for (int f = 0; f < nf; ++f) dtheta_[free[f]] = compact_dtheta_[f];
@@ -228,9 +228,14 @@ double DlsSolver::step(Pose& pose) {
       for (double& g : pin_gram_) g *= row_weight_[0] * row_weight_[0];
   }
 
-  // the rest pull's wish, z = g (q_rest - q)
-  if (settings_.rest_pull > 0.0)
-    for (int k = 0; k < n; ++k) pull_[k] = settings_.rest_pull * (rest_[k] - pose.q[k]);
+  // the rest pull's wish, z = g (q_rest - q), tempered by the guard's extra damping: a step undone
+  // for growing the error is retried with less of it too, else the null-space motion's second-
+  // order effect alone can keep every step undone (the telescope's hook dragged: stuck for good
+  // at a damping factor of 1e12)
+  if (settings_.rest_pull > 0.0) {
+    const double gain = settings_.rest_pull / std::max(1.0, damping_scale_);
+    for (int k = 0; k < n; ++k) pull_[k] = gain * (rest_[k] - pose.q[k]);
+  }
 
   // solve over every DOF; if that crosses a limit, lock those DOF and re-solve for the rest
   const double damping = settings_.damping * damping_scale_;

@@ -67,6 +67,7 @@ struct StepInfo {
 };
 
 class DlsSystem;
+struct DlsProblem;
 
 // The Solver "dls". Its settings are SolverSettings (solvers.hpp); max_joint_step 0 means
 // kDefaultMaxJointStep. Honours pins, orientation pins, the COM, held and pulled constraints,
@@ -124,6 +125,8 @@ class DlsSolver final : public Solver {
   // solves the step's system over the DOF `free` only (a compacted copy of their columns), into
   // dtheta_
   bool solve_free(std::span<const int> free, double damping);
+  // the rows, their wished motion and each level's damping, as both systems below take them
+  void level_settings(DlsProblem& p, double damping) const;
   // the step's system over every DOF (gram: J J^T of one pin, from the Jacobian pass, or null)
   bool solve_all(double damping, const double* gram);
   // The joint limits as an active set on a step dtheta_ that crosses one: DOF locked at the limit
