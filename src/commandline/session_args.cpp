@@ -127,6 +127,9 @@ Result<PosingSession> session_from_args(const ParsedArgs& args, const Viewport& 
     Result<void> set = session.set_q(std::move(values).value());
     if (!set) return make_error("--q: " + set.error());
   }
+  // a pose or pins given: exactly those pins (not the feet a standing character plants on entering
+  // inverse mode)
+  if (args.has("pin") || args.has("q")) session.clear_pins();
   for (const std::string& text : args.all("pin")) {
     Result<Pin> pin = parse_pin(text, s);
     if (!pin) return make_error(pin.error());
