@@ -5,8 +5,8 @@
 // figures. Planting its feet gives each foot held pins where it is now: a flat foot (one with a
 // sole) at the middle of its sole's heel edge and of its toe edge, so it neither slides nor turns
 // on the floor; a point foot (the bug's tips) at its tip. Every target is on the floor (z = 0),
-// below where the foot is: a foot the pose has lifted (an animation's step) is taken down to it. Those pins make the support polygon that balance keeps the centre of mass
-// in (balance.hpp).
+// below where the foot is: a foot the pose has lifted (an animation's step) is taken down to it.
+// Those pins make the support polygon that balance keeps the centre of mass in (balance.hpp).
 #pragma once
 
 #include <vector>
