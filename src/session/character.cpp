@@ -24,6 +24,11 @@ void Character::set_model(Model model) {
   model_ = std::make_unique<Model>(std::move(model));
   solver_ = std::make_unique<DlsSolver>(model_->skeleton);
   solver_->settings().damping = std::clamp(model_->damping, kMinDamping, kMaxDamping);
+  // the rest pull by default for a free-root character (it keeps the body grounded while a limb
+  // is posed); off for a fixed base, whose redundant DOF would otherwise drift from a pose the
+  // timeline set (the panel's checkbox turns it on)
+  rest_pull_on_ =
+      model_->skeleton.joint_count() > 0 && model_->skeleton.joint_type(0) == JointType::kFree;
   solver_->settings().rest_pull = rest_pull_on_ ? kRestPull : 0.0;
   pose_ = Pose(model_->skeleton);
   animation_time_ = 0.0;

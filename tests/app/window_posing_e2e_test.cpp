@@ -116,8 +116,8 @@ TEST_F(WindowPosing, ChainTipDraggedPastReachDoesNotMoveAHeldPin) {
   EXPECT_EQ(held["link"].string, "link5");
   EXPECT_TRUE(held["held"].boolean);
   // within the slack a step may move a held point while a pulled one is dragged (before: 0.31 m);
-  // measured 83 um 3 s after release under load with the rest pull on (it settles slowly)
-  EXPECT_TRUE(st["rest_pull"].boolean);
+  // measured 83 um 3 s after release under load (with the rest pull on then; it settles slowly)
+  EXPECT_FALSE(st["rest_pull"].boolean) << "off by default for a fixed base";
   EXPECT_LE(glm::length(test::json_vec3(held["reached"]) - test::json_vec3(held["target"])), 1e-4);
   const test::JsonValue& dragged = st["pins"][1];
   EXPECT_EQ(dragged["link"].string, "link10");

@@ -114,12 +114,14 @@ TEST(PosingSessionHolds, TheDraggedPinIsPulledTheOthersHeld) {
 }
 
 TEST(PosingSessionHolds, TheRestPullKeepsTheHeldPinWithinAMicron) {
-  // the window's default (rest pull on): chain10's held middle pin while the tip is pulled 3 m
+  // with the rest pull on (a free-root character's default): chain10's held middle pin while the
+  // tip is pulled 3 m
   // past reach; the null-space pull's second-order drift keeps it 0.05-0.2 micrometres off
   // (measured)
   PosingSession s(test::load_bundled("chain10.model"), kViewport);
   s.set_mode(PoseMode::kInverse);
-  ASSERT_TRUE(s.rest_pull());
+  EXPECT_FALSE(s.rest_pull()) << "off by default for a fixed base";
+  s.set_rest_pull(true);
   const Skeleton& k = s.skeleton();
   const int mid = k.find_link("link5"), tip = k.find_link("link10");
   const Vec3 mid_point = point_world(s.pose(), mid, {0, -0.02, 0.1});
