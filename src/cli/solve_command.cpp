@@ -2,6 +2,7 @@
 #include <chrono>
 #include <cstdio>
 #include <ostream>
+#include <string_view>
 
 #include "batch_solve.hpp"
 #include "chain.hpp"
@@ -38,25 +39,34 @@ int run(const ParsedArgs& args, std::ostream& out, std::ostream& err) {
   DlsSolver solver(s);
   SolverSettings& settings = solver.settings();
   settings.damping = model->damping;
-  for (const std::string& text : args.all("pin")) {
-    Result<Pin> pin = parse_pin(text, *model);
-    if (!pin) return bad(err, pin.error());
-    solver.constraints().pins.push_back(*pin);
+  // --hold: held (solved first: a pulled target out of reach never moves them), then --pin:
+  // pulled; the JSON lists them in that order. Points in LINK's frame (link_frames.hpp).
+  for (const char* option : {"hold", "pin"}) {
+    for (const std::string& text : args.all(option)) {
+      Result<Pin> pin = parse_pin(text, *model);
+      if (!pin) return bad(err, pin.error());
+      pin->held = std::string_view(option) == "hold";
+      solver.constraints().pins.push_back(*pin);
+    }
   }
-  for (const std::string& text : args.all("orient")) {
-    // LINK=rx,ry,rz: the link's world orientation as a rotation vector (radians)
-    const std::size_t eq = text.find('=');
-    const int link = eq == std::string::npos ? -1 : s.find_link(text.substr(0, eq));
-    if (eq == std::string::npos)
-      return bad(err, "--orient: expected LINK=rx,ry,rz, got " + marionette::quoted(text));
-    if (link < 0)
-      return bad(err, "--orient: unknown link " + marionette::quoted(text.substr(0, eq)));
-    auto r = parse_exact_list(text.substr(eq + 1), 3, "--orient", "a rotation vector rx,ry,rz");
-    if (!r) return bad(err, r.error());
-    // the link frame's orientation (link_frames.hpp) as the body's
-    const Mat3 wanted = exp_so3({(*r)[0], (*r)[1], (*r)[2]});
-    solver.constraints().orientations.push_back(
-        {link, body_rotation_for_frame(*model, link, wanted), 0.0});
+  for (const char* option : {"orient", "hold-orient"}) {
+    const std::string name = std::string("--") + option;
+    for (const std::string& text : args.all(option)) {
+      // LINK=rx,ry,rz: the link frame's world orientation as a rotation vector (radians)
+      const std::size_t eq = text.find('=');
+      const int link = eq == std::string::npos ? -1 : s.find_link(text.substr(0, eq));
+      if (eq == std::string::npos)
+        return bad(err, name + ": expected LINK=rx,ry,rz, got " + marionette::quoted(text));
+      if (link < 0)
+        return bad(err, name + ": unknown link " + marionette::quoted(text.substr(0, eq)));
+      auto r = parse_exact_list(text.substr(eq + 1), 3, name.c_str(), "a rotation vector rx,ry,rz");
+      if (!r) return bad(err, r.error());
+      const bool held = std::string_view(option) == "hold-orient";
+      // the link frame's orientation as the body's
+      const Mat3 wanted = exp_so3({(*r)[0], (*r)[1], (*r)[2]});
+      solver.constraints().orientations.push_back(
+          {link, body_rotation_for_frame(*model, link, wanted), 0.0, 1.0, held});
+    }
   }
   if (const auto com = args.get("com-xy")) {
     auto xy = parse_exact_list(*com, 2, "--com-xy", "x,y");
@@ -64,7 +74,7 @@ int run(const ParsedArgs& args, std::ostream& out, std::ostream& err) {
     solver.constraints().com = {true, (*xy)[0], (*xy)[1]};
   }
   if (solver.constraints().rows() == 0)
-    return bad(err, "nothing to solve: give --pin, --orient or --com-xy");
+    return bad(err, "nothing to solve: give --pin, --hold, --orient, --hold-orient or --com-xy");
   // --tip (and --base): only the chain between them moves (chain.hpp)
   if (args.has("base") && !args.has("tip"))
     return bad(err, "--base needs --tip (the chain runs from --base down to --tip)");
@@ -100,8 +110,13 @@ int run(const ParsedArgs& args, std::ostream& out, std::ostream& err) {
                         " DOF (its sweeps cost DOF^2 per iteration), the model has " +
                         std::to_string(s.dof_count()));
   if (solver_name != "dls") {
-    if (args.has("rest-pull") || args.has("budget-ms"))
-      return bad(err, "--solver " + solver_name + ": --rest-pull and --budget-ms are dls options");
+    if (args.has("rest-pull") || args.has("budget-ms") || args.has("restarts"))
+      return bad(err, "--solver " + solver_name +
+                          ": --rest-pull, --restarts and --budget-ms are dls options");
+    if (solver.constraints().any_held())
+      return bad(err, "--solver " + solver_name +
+                          ": --hold and --hold-orient need dls (the other methods solve every "
+                          "constraint as pulled)");
     Solver& o = **other;
     o.settings().damping = settings.damping;
     o.settings().tolerance = settings.tolerance;
@@ -130,6 +145,7 @@ int run(const ParsedArgs& args, std::ostream& out, std::ostream& err) {
       const double t[3] = {pin.target.x, pin.target.y, pin.target.z};
       const double r[3] = {reached.x, reached.y, reached.z};
       j.begin_object().key("link").value(s.link(pin.link).name);
+      j.key("held").value(pin.held);
       j.key("target").numbers(t).key("reached").numbers(r).end_object();
     }
     j.end_array();
@@ -169,19 +185,24 @@ Command solve_command() {
       "Moves the points lx,ly,lz (in LINK's frame: a URDF link frame) to the world targets\n"
       "wx,wy,wz with damped least squares (or the --solver method), from --q0 (default: the\n"
       "rest pose), until every constraint is within --tol metres or --iterations steps have\n"
-      "run. Exit status 0 whether or not it converged (the output says which); 2 for bad input.\n"
+      "run. --hold and --hold-orient constraints are solved first and --pin / --orient ones in\n"
+      "what they leave free, so a pulled target out of reach never moves a held point. Exit\n"
+      "status 0 whether or not it converged (the output says which); 2 for bad input.\n"
       "With --batch FILE it solves one problem per line of FILE (a JSON object: pins,\n"
       "orientations, com_xy, q0, hold, base, tip) on --threads threads and prints one JSON\n"
       "answer per line in input order (line, q, converged, iterations, residual, attempts). The\n"
-      "answers do not depend on the thread count or the machine's speed: random restarts stop\n"
-      "at the --iterations cap, not on a clock, unless --budget-ms is given.",
+      "answers do not depend on the thread count or the machine's speed (random restarts are\n"
+      "a seeded count, not a clock) unless --budget-ms is given.",
       with_model_load_options(
           {{"model", "FILE",
             "model file (.model, .urdf, .bvh, .gltf, ...), or a bundled model's name (arm2)", false,
             true},
-           {"pin", "LINK:lx,ly,lz=wx,wy,wz", "pin a body point to a world target", true},
-           {"orient", "LINK=rx,ry,rz", "also hold LINK's world orientation (a rotation vector)",
+           {"pin", "LINK:lx,ly,lz=wx,wy,wz", "pull a point of LINK toward a world target", true},
+           {"hold", "LINK:lx,ly,lz=wx,wy,wz",
+            "hold a point of LINK at a world target: solved first, so no --pin moves it", true},
+           {"orient", "LINK=rx,ry,rz", "also pull LINK's world orientation (a rotation vector)",
             true},
+           {"hold-orient", "LINK=rx,ry,rz", "hold LINK's world orientation (solved first)", true},
            {"com-xy", "x,y", "also hold the centre of mass's floor projection at x,y"},
            {"tip", "LINK",
             "move only the chain from --base (default: the root) down to LINK; every other DOF is "
@@ -189,8 +210,13 @@ Command solve_command() {
            {"base", "LINK", "the chain's first link, its own joint excluded (needs --tip)"},
            {"rest-pull", "G",
             "pull redundant DOF toward the rest pose, G in [0, 1] per step (default 0)"},
+           {"restarts", "N",
+            "random restarts when the solve stalls (default " +
+                std::to_string(kDefaultMaxRestarts) +
+                ", seeded: the same answer on every machine; 0 = none)"},
            {"budget-ms", "MS",
-            "time for random restarts when the solve stalls (default 5; 0 = none)"},
+            "restart until this much wall-clock time is spent instead of --restarts times "
+            "(default 0 = off; the answer then depends on the machine's speed)"},
            {"solver", "NAME",
             "IK method: dls (default), transpose, pinv, sdls, ccd or fabrik (see 'marionette "
             "compare'); ccd and fabrik take at most " +
@@ -201,7 +227,7 @@ Command solve_command() {
            {"iterations", "N",
             "iteration cap (default 1000, at most " + std::to_string(kMaxSolveIterations) + ")"},
            {"tol", "T", "convergence tolerance in metres (default 1e-9)"},
-           {"json", "", "print JSON"}}),
+           {"json", "", "print JSON (the --hold pins first, each with \"held\")"}}),
       run};
   for (OptionSpec& o : batch_options()) command.options.push_back(std::move(o));
   return command;

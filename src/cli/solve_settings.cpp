@@ -8,6 +8,10 @@
 namespace marionette::cli {
 namespace {
 
+// Upper bounds of the restart options.
+constexpr int kMaxRestartsOption = 10000;
+constexpr double kMaxBudgetMs = 60000.0;  // one minute
+
 // A positive number option, or an error naming it.
 Result<double> positive_option(const ParsedArgs& args, const char* name, double fallback) {
   const auto text = args.get(name);
@@ -34,14 +38,23 @@ Result<void> read_solve_settings(const ParsedArgs& args, SolverSettings& setting
       return make_error("--rest-pull: expected a number in [0, 1], got " + marionette::quoted(*g));
     settings.rest_pull = *v;
   }
+  // restarts: a count by default (the same answer on any machine), wall clock only when asked
+  if (const auto c = args.get("restarts")) {
+    const auto v = parse_count(*c);
+    if (!v || *v > kMaxRestartsOption)
+      return make_error("--restarts: expected a whole number from 0 to " +
+                        std::to_string(kMaxRestartsOption) + ", got " + marionette::quoted(*c));
+    settings.max_restarts = *v;
+  }
   if (const auto b = args.get("budget-ms")) {
-    Result<double> v = parse_number_arg(*b, "--budget-ms", "milliseconds >= 0");
-    if (v && *v < 0.0)
-      v = make_error("--budget-ms: expected milliseconds >= 0, got " + marionette::quoted(*b));
+    Result<double> v = parse_number_arg(*b, "--budget-ms", "milliseconds from 0 to 60000");
+    if (v && (*v < 0.0 || *v > kMaxBudgetMs))
+      v = make_error("--budget-ms: expected milliseconds from 0 to 60000, got " +
+                     marionette::quoted(*b));
     if (!v) return make_error(v.error());
     settings.budget_ms = *v;
-    settings.restarts = *v > 0.0;
   }
+  settings.restarts = settings.budget_ms > 0.0 || settings.max_restarts > 0;
   if (const auto it = args.get("iterations")) {
     const auto v = parse_count(*it);
     if (!v || *v == 0 || *v > kMaxSolveIterations)

@@ -4,11 +4,13 @@ marionette_add_layer(kinematics
   balance.cpp
   constraints.cpp
   dls.cpp
+  dls_system.cpp
   end_effectors.cpp
   forward_kinematics.cpp
   mirror.cpp
   jacobian.cpp
   limit_locking.cpp
+  pin_diagnosis.cpp
   skeleton.cpp
   solvers/ccd.cpp
   solvers/fabrik.cpp

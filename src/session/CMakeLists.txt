@@ -12,8 +12,10 @@ marionette_add_layer(session
   framing.cpp
   gltf_session_export.cpp
   joint_drag.cpp
+  grounding.cpp
   modes.cpp
   mouse_gestures.cpp
+  pin_kinds.cpp
   pins.cpp
   posing_session.cpp
   recording_control.cpp

@@ -2,6 +2,8 @@
 // drag plane and removed by a right-click; joints selected and posed by hand.
 #include "marionette/session/mouse_gestures.hpp"
 
+#include <cmath>
+
 #include "marionette/session/joint_drag.hpp"
 
 namespace marionette {
@@ -85,20 +87,33 @@ void MouseGestures::mouse_down(GestureTarget& target, MouseButton button, const 
   gesture_ = Gesture::kOrbit;
 }
 
+void MouseGestures::drag_plane(GestureTarget& target, int pin, const Ray& grab, Vec3& point,
+                               Vec3& normal) {
+  // a planar mechanism: its plane of motion through the pin's point, unless seen edge-on
+  Vec3 axis;
+  if (target.motion_plane(axis) && std::abs(dot(grab.direction, axis)) >= kMinPlaneCosine) {
+    point = target.pin_point(pin);
+    normal = axis;
+    return;
+  }
+  const DragPlane facing = ::marionette::drag_plane(target.camera(), target.pin_target(pin));
+  point = facing.point;
+  normal = facing.normal;
+}
+
 void MouseGestures::start_drag(GestureTarget& target, int pin, const Vec2& grab_pixel) {
   gesture_ = Gesture::kDragPin;
   gesture_pin_ = pin;
-  const DragPlane plane = drag_plane(target.camera(), target.pin_target(pin));
-  drag_plane_point_ = plane.point;
-  drag_plane_normal_ = plane.normal;
+  const Ray grab_ray = pixel_ray(target.camera(), target.viewport(), grab_pixel);
+  drag_plane(target, pin, grab_ray, drag_plane_point_, drag_plane_normal_);
   // keep the target where it is relative to the grab point, so it does not jump to the cursor
   Vec3 grab;
-  if (intersect_plane(pixel_ray(target.camera(), target.viewport(), grab_pixel), drag_plane_point_,
-                      drag_plane_normal_, grab))
-    drag_offset_ = drag_plane_point_ - grab;
+  if (intersect_plane(grab_ray, drag_plane_point_, drag_plane_normal_, grab))
+    drag_offset_ = target.pin_target(pin) - grab;
   else
     drag_offset_ = Vec3(0.0);
   drag_offset_ -= dot(drag_offset_, drag_plane_normal_) * drag_plane_normal_;
+  target.drag_started(pin);
 }
 
 void MouseGestures::start_joint_drag(GestureTarget& target) {
@@ -192,6 +207,7 @@ void MouseGestures::mouse_up(GestureTarget& target, MouseButton button, const Ve
     default:
       break;
   }
+  if (gesture_ == Gesture::kDragPin) target.drag_ended(gesture_pin_);
   close_drag_edit(target);
   gesture_ = Gesture::kNone;
   update_hover(target, pixel);

@@ -51,6 +51,20 @@ float content_width() {
   return ImGui::GetContentRegionAvail().x;
 }
 
+// The pins (pin_status.hpp): how many, how many held, the worst miss and why; the feet's button
+// for a standing character.
+void pins_line(PosingSession& session) {
+  ImGui::TextUnformatted("Pins");
+  ImGui::SameLine(kLabelColumn);
+  ImGui::TextUnformatted(pin_status_line(session).c_str());
+  if (session.standing() && !session.walking() && session.mode() == PoseMode::kInverse) {
+    ImGui::SameLine();
+    if (ImGui::SmallButton("Plant feet (L)")) session.plant_feet();
+  }
+  const std::string error = pin_error_line(session);
+  if (!error.empty()) ImGui::TextColored(kErrorColor, "  %s", error.c_str());
+}
+
 // The timeline: keys as diamonds, the playhead as a line. A press on a key selects it and a drag
 // moves it (one undoable edit); a press elsewhere scrubs.
 void timeline(PosingSession& session) {
@@ -272,9 +286,7 @@ void mode_and_pins(PosingSession& session) {
   ImGui::SameLine(kLabelColumn);
   ImGui::TextColored(inverse ? kInverseColor : kForwardColor, "%s",
                      inverse ? "IK  drag the body to pose" : "FK  animation");
-  ImGui::TextUnformatted("Pins");
-  ImGui::SameLine(kLabelColumn);
-  ImGui::TextUnformatted(pin_status_line(session).c_str());
+  pins_line(session);
   if (session.recording()) {
     ImGui::SameLine();
     ImGui::TextColored(kErrorColor, "REC %d", session.recorded_frames());
@@ -420,7 +432,8 @@ void help_section() {
 }  // namespace
 
 const char* const kKeyHelp =
-    "1-9 character  Space FK/IK  R reset  C clear pins  Delete remove the selected pin  "
+    "1-9 character  Space FK/IK  R reset  C clear pins  L plant the feet  T pin held/pulled "
+    "(blue/red)  Delete remove the selected pin  "
     "M / Shift+M mirror  K key  P play  Ctrl+S/O save/load  Ctrl+E glTF  Ctrl+Z undo  "
     "Ctrl+Shift+Z redo  V record  B balance  G walk  arrows steer  S skin  F frame  Tab hide UI  H "
     "help  Esc quit";

@@ -134,15 +134,15 @@ TEST_F(WindowPosing, APressSevenPixelsOffAPinGrabsItAndDoesNotOrbit) {
   EXPECT_TRUE(st.at("camera").at("framed").get<bool>()) << state->text;
   EXPECT_NEAR(st.at("camera").at("yaw").get<double>(), camera.yaw, 1e-12);
   EXPECT_NEAR(st.at("camera").at("pitch").get<double>(), camera.pitch, 1e-12);
-  // the pin was grabbed and its target dragged 60 pixels left in the view plane
+  // the pin was grabbed and its target dragged 60 pixels left, in the chain's plane of motion
+  // (a planar mechanism: every axis along y) and under the cursor: 60 pixels left of the marker
   ASSERT_EQ(st.at("pins").size(), 1u) << state->text;
   EXPECT_EQ(st.at("selected_pin").get<double>(), 0);
   const Vec3 target = test::json_vec3(st.at("pins")[0].at("target"));
-  const double depth = dot(p - camera.eye(), camera.forward());
-  const double metres_per_pixel = world_per_pixel(camera, kWindow, depth);
-  EXPECT_NEAR(dot(target - p, camera.forward()), 0.0, 1e-9);
-  EXPECT_NEAR(dot(target - p, camera.right()), -60 * metres_per_pixel, 1e-9);
-  EXPECT_NEAR(dot(target - p, camera.up()), 0.0, 1e-9);
+  EXPECT_NEAR(target.y, p.y, 1e-9);
+  const Vec2 moved = world_to_pixel(camera, kWindow, target).pixel;
+  EXPECT_NEAR(moved.x, marker.x - 60.0, 0.5);  // the press was rounded to a whole pixel
+  EXPECT_NEAR(moved.y, marker.y, 0.5);
 }
 
 TEST_F(WindowPosing, ADragOfAJointsRingTurnsItByTheExpectedAngle) {

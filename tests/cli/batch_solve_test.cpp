@@ -75,7 +75,7 @@ TEST_F(BatchSolve, SameBytesForAnyThreadCount) {
 }
 
 TEST_F(BatchSolve, EachAnswerIsASingleSolveRuns) {
-  // a single solve with restarts and no deadline (--budget-ms 1e9) is the same computation
+  // a single solve with its default restarts (a seeded count, no clock) is the same computation
   write_problems(6);
   const std::vector<std::string> answers = lines_of(batch("--threads 2"));
   std::ifstream in(problems_);
@@ -95,8 +95,8 @@ TEST_F(BatchSolve, EachAnswerIsASingleSolveRuns) {
       args += p.str();
     }
     args += " --q0 0,0,0,0,0,0";
-    const auto single = run_command(marionette_exe() + " solve --model " + ur5() + args +
-                                    " --tol 1e-5 --budget-ms 1e9 --json");
+    const auto single =
+        run_command(marionette_exe() + " solve --model " + ur5() + args + " --tol 1e-5 --json");
     ASSERT_EQ(single.exit_code, 0) << single.err;
     const auto s = test::parse_json(single.out);
     const auto b = test::parse_json(answers.at(i));

@@ -80,7 +80,7 @@ std::vector<BadCommandLine> make_cases() {
       {"solve_tolerance_beyond_the_cap", "solve " + kArmPin + " --tol 1e10",
        "marionette solve: --tol: expected a positive number, got '1e10'" + kCap},
       {"solve_budget_beyond_the_cap", "solve " + kArmPin + " --budget-ms 1e300",
-       "marionette solve: --budget-ms: expected milliseconds >= 0, got '1e300'" + kCap},
+       "marionette solve: --budget-ms: expected milliseconds from 0 to 60000, got '1e300'" + kCap},
       {"fk_q_beyond_the_cap", "fk --model arm2 --q 1e10,0",
        "marionette fk: --q: expected a number, got '1e10'" + kCap},
       {"ik_protocol_tolerance_beyond_the_cap", "ik-protocol --model ur5_like --tol 1e300",

@@ -47,22 +47,25 @@ Model load(const std::string& path) {
   return std::move(m).value();
 }
 
-// Presses on the mesh of `link`, drags down by 60 px over a few frames: the pin is on that link,
-// the pose moves, the pinned point follows its target.
+// Presses on the mesh of `link`, drags down by 60 px over a few frames: a new pin is on that link
+// (beside the feet a standing character has planted), the pose moves, the pinned point follows its
+// target.
 void press_and_drag(PosingSession& session, int link) {
   const Vec2 press = mesh_pixel_of(session, link);
   ASSERT_GE(press.x, 0.0) << "no pixel shows link " << session.skeleton().link(link).name;
   const std::vector<double> before = session.pose().q;
   session.mouse_move(press);
   EXPECT_EQ(session.hovered_link(), link);
+  const std::size_t planted = session.pins().size();
   session.mouse_down(MouseButton::kLeft, press, false);
-  ASSERT_EQ(session.pins().size(), 1u);
-  EXPECT_EQ(session.pins()[0].link, link);
+  ASSERT_EQ(session.pins().size(), planted + 1);
+  const int pin = static_cast<int>(planted);
+  EXPECT_EQ(session.pins()[planted].link, link);
   for (int i = 1; i <= 6; ++i) session.mouse_move(press + Vec2(0, 10.0 * i));
   session.mouse_up(MouseButton::kLeft, press + Vec2(0, 60));
   for (int frame = 0; frame < 120; ++frame) session.update(1.0 / 60.0);
   EXPECT_NE(session.pose().q, before);
-  EXPECT_LT(glm::length(session.reached(0) - session.pins()[0].target),
+  EXPECT_LT(glm::length(session.reached(pin) - session.pins()[planted].target),
             0.02 * session.skeleton().characteristic_length());
 }
 

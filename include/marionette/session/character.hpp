@@ -38,7 +38,7 @@ class Character {
   static constexpr double kMaxDamping = 1.0;
   static constexpr double kMinJointWeight = 0.05;
   static constexpr double kMaxJointWeight = 20.0;
-  static constexpr double kRestPull = 0.05;  // the rest pull's gain when on (dls.hpp)
+  static constexpr double kRestPull = 0.05;  // the rest pull's gain when on (dls.hpp), the default
 
   Character();
   ~Character();
@@ -75,7 +75,7 @@ class Character {
   // model's motion (its clip if it has one, else its sine animation: sample_model_motion);
   // inverse mode takes ik_steps_per_frame() solver steps toward the constraints, if any. With
   // `support`, each step first moves the COM target into the support polygon (balance.hpp).
-  void update(double dt, const SupportBalance* support);
+  void update(double dt, SupportBalance* support);
 
   // The constraints the solvers work toward: the pins, the COM.
   Constraints& constraints() { return solver_->constraints(); }
@@ -118,7 +118,7 @@ class Character {
   PickHit pick(const OrbitCamera& camera, const Viewport& viewport, const Vec2& pixel) const;
 
  private:
-  void step_solver(const SupportBalance* support);
+  void step_solver(SupportBalance* support);
 
   std::unique_ptr<Model> model_;  // on the heap: the solver refers to its skeleton
   std::unique_ptr<DlsSolver> solver_;
@@ -144,6 +144,7 @@ class Character {
     bool valid = false;
   };
   mutable SkinnedForPicking skinned_;
+  bool rest_pull_on_ = true;  // on by default: redundant DOF drift back to rest (dls.hpp)
 };
 
 // The character's name in file names: the file stem of its model's source, or its skeleton's name

@@ -4,7 +4,9 @@
 //   - middle button, or Shift: pan;
 //   - on a pin's marker (within markers::kPinGrabRadius of its target or body point: the drawn
 //     ring plus 4 px), whenever pins are shown: never an orbit. Left selects the pin and a drag
-//     moves its target in the drag plane (drag_plane()); right and released within kClickSlop
+//     moves its target in the drag plane (for a planar mechanism its plane of motion through
+//     the pin's point, so the target stays where the mechanism can reach; otherwise the plane
+//     through the target facing the camera); right and released within kClickSlop
 //     removes it; while pins cannot be edited (walking, playing) it does nothing;
 //   - on a joint's ring (markers::kJointGrabRadius), on the selected joint's limit arc, or on a
 //     link with Ctrl held: selects that joint, and a drag poses it by hand (joint_drag.hpp) as one
@@ -78,6 +80,14 @@ class GestureTarget {
   virtual void begin_joint_pose() = 0;
   virtual void set_joint_values(const std::vector<double>& q) = 0;
   virtual void end_joint_pose() = 0;
+  // Where the pin's body point is now (its target by default).
+  virtual Vec3 pin_point(int pin) const { return pin_target(pin); }
+  // A pin's drag starts and ends (the dragged pin is pulled meanwhile: pin_kinds.hpp).
+  virtual void drag_started(int /*pin*/) {}
+  virtual void drag_ended(int /*pin*/) {}
+  // For a planar mechanism, the normal of its plane of motion (every joint axis); false if the
+  // character is not one.
+  virtual bool motion_plane(Vec3& /*normal*/) const { return false; }
   // The undo history: group edits, and record the state before a change.
   virtual void begin_edit() = 0;
   virtual void checkpoint() = 0;
@@ -92,6 +102,10 @@ class MouseGestures {
   static constexpr double kPinGrabRadius = markers::kPinGrabRadius;
   // Pixels from a joint's centre within which the cursor grabs its ring.
   static constexpr double kJointGrabRadius = markers::kJointGrabRadius;
+  // A planar mechanism is dragged in its plane of motion unless the view ray meets that plane
+  // more obliquely than this (|cos| between the ray and the plane's normal below it): then in the
+  // plane facing the camera.
+  static constexpr double kMinPlaneCosine = 0.1;
   // Zoom limits as multiples of the character's size, so every model stays reachable.
   static constexpr double kMinZoomDistance = 0.05;  // x characteristic length
   static constexpr double kMaxZoomDistance = 40.0;  // x characteristic length
@@ -145,6 +159,9 @@ class MouseGestures {
 
   void start_drag(GestureTarget& target, int pin, const Vec2& grab_pixel);
   void start_joint_drag(GestureTarget& target);
+  // The plane a pin is dragged in (see the header comment), through `point` with `normal`.
+  static void drag_plane(GestureTarget& target, int pin, const Ray& grab, Vec3& point,
+                         Vec3& normal);
   void open_drag_edit(GestureTarget& target);
   void close_drag_edit(GestureTarget& target);
   void update_hover(const GestureTarget& target, const Vec2& pixel);
